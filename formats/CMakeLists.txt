@@ -1,0 +1,6 @@
+add_library(heliograph_scene STATIC scene.cpp)
+target_include_directories(heliograph_scene PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(heliograph_scene PUBLIC glm::glm)
+
+add_subdirectory(image)
+add_subdirectory(ktx2)

@@ -1,0 +1,7 @@
+file(GLOB_RECURSE HELIOGRAPH_SHADER_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/*.comp ${CMAKE_CURRENT_SOURCE_DIR}/*.vert
+     ${CMAKE_CURRENT_SOURCE_DIR}/*.frag)
+heliograph_add_shaders(TARGET heliograph_shaders ROOT ${CMAKE_CURRENT_SOURCE_DIR}
+                       SOURCES ${HELIOGRAPH_SHADER_SOURCES})
+target_link_libraries(heliograph_shaders PRIVATE PkgConfig::XXHASH)
+set(HELIOGRAPH_SPIRV_FILES ${HELIOGRAPH_SPIRV_FILES} CACHE INTERNAL "compiled SPIR-V modules")

@@ -1,0 +1,2 @@
+add_subdirectory(environment)
+add_subdirectory(bake)

@@ -1,0 +1,26 @@
+include(GoogleTest)
+
+# Small helpers every test may use: where shared/ is, a scratch directory, the GPU fixture.
+add_library(heliograph_test_support STATIC support/test_paths.cpp)
+target_include_directories(heliograph_test_support PUBLIC ${CMAKE_SOURCE_DIR})
+target_compile_definitions(heliograph_test_support PRIVATE
+  HELIOGRAPH_SHARED_DIR="${HELIOGRAPH_SHARED_DIR}"
+  HELIOGRAPH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_link_libraries(heliograph_test_support PUBLIC GTest::gtest)
+
+# heliograph_test(name SOURCES ... LIBS ... [LABELS ...])
+# Every test case is its own ctest entry; Vulkan tests run under the validation layers.
+function(heliograph_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} heliograph_test_support GTest::gtest_main)
+  gtest_discover_tests(${name}
+    DISCOVERY_TIMEOUT 120
+    PROPERTIES LABELS "${T_LABELS}" TIMEOUT 600
+               ENVIRONMENT "XDG_RUNTIME_DIR=/tmp;HELIOGRAPH_VALIDATION=1")
+endfunction()
+
+add_subdirectory(pipeline)
+add_subdirectory(formats)
+add_subdirectory(stages)
+add_subdirectory(shaders)
