@@ -1,0 +1,3 @@
+# Tests of formats/: one subdirectory per format library, mirroring the source tree.
+add_subdirectory(image)
+add_subdirectory(ktx2)
