@@ -4,3 +4,4 @@ target_link_libraries(heliograph_scene PUBLIC glm::glm)
 
 add_subdirectory(image)
 add_subdirectory(ktx2)
+add_subdirectory(usd)
