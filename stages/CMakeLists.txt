@@ -1,2 +1,3 @@
 add_subdirectory(environment)
 add_subdirectory(bake)
+add_subdirectory(subdivide)

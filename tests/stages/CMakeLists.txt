@@ -1,0 +1,2 @@
+# Tests of stages/: one subdirectory per stage library, mirroring the source tree.
+add_subdirectory(subdivide)
