@@ -2,6 +2,9 @@ add_library(heliograph_usd STATIC
   value.cpp
   lexer.cpp
   parser.cpp
+  usdz.cpp
+  asset_resolver.cpp
+  stage.cpp
 )
 target_include_directories(heliograph_usd PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(heliograph_usd PUBLIC heliograph_scene heliograph_core glm::glm fmt::fmt nlohmann_json::nlohmann_json)

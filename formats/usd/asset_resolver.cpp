@@ -1,0 +1,81 @@
+#include "formats/usd/asset_resolver.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace heliograph::usd {
+
+bool splitPackagePath(const std::string& id, std::string& package, std::string& member) {
+    if (id.empty() || id.back() != ']') return false;
+    auto open = id.find('[');
+    if (open == std::string::npos) return false;
+    package = id.substr(0, open);
+    member = id.substr(open + 1, id.size() - open - 2);
+    return true;
+}
+
+std::string AssetResolver::resolve(const std::string& authored, const std::string& anchor) const {
+    if (authored.empty()) return {};
+    std::string pkg, member;
+    if (splitPackagePath(authored, pkg, member)) {
+        return resolve(pkg, anchor) + "[" + member + "]";
+    }
+    if (splitPackagePath(anchor, pkg, member)) {
+        if (fs::path(authored).is_absolute()) return fs::path(authored).lexically_normal().string();
+        fs::path inner = (fs::path(member).parent_path() / authored).lexically_normal();
+        std::string s = inner.generic_string();
+        // A path that climbs out of the package leaves it, relative to the package file.
+        if (s.rfind("../", 0) == 0) return (fs::path(pkg).parent_path() / s).lexically_normal().string();
+        return pkg + "[" + s + "]";
+    }
+    fs::path p(authored);
+    if (p.is_absolute()) return p.lexically_normal().string();
+    fs::path base = fs::path(anchor).parent_path();
+    return (base / p).lexically_normal().string();
+}
+
+std::shared_ptr<const UsdzPackage> AssetResolver::package(const std::string& path) {
+    auto it = packages_.find(path);
+    if (it != packages_.end()) return it->second;
+    auto pkg = UsdzPackage::open(path);
+    packages_[path] = pkg;
+    return pkg;
+}
+
+bool AssetResolver::exists(const std::string& resolved) {
+    std::string pkg, member;
+    if (splitPackagePath(resolved, pkg, member)) {
+        std::error_code ec;
+        if (!fs::is_regular_file(pkg, ec)) return false;
+        return package(pkg)->find(member) != nullptr;
+    }
+    std::error_code ec;
+    return fs::is_regular_file(resolved, ec);
+}
+
+std::optional<std::string> AssetResolver::read(const std::string& resolved) {
+    std::string pkg, member;
+    if (splitPackagePath(resolved, pkg, member)) {
+        std::error_code ec;
+        if (!fs::is_regular_file(pkg, ec)) return std::nullopt;
+        auto p = package(pkg);
+        const ZipMember* m = p->find(member);
+        if (!m) return std::nullopt;
+        return std::string(p->bytes(*m));
+    }
+    std::ifstream in(resolved, std::ios::binary);
+    if (!in) return std::nullopt;
+    std::error_code ec;
+    if (!fs::is_regular_file(resolved, ec)) return std::nullopt;
+    std::string data;
+    in.seekg(0, std::ios::end);
+    data.resize(static_cast<std::size_t>(in.tellg()));
+    in.seekg(0);
+    in.read(data.data(), static_cast<std::streamsize>(data.size()));
+    return data;
+}
+
+}  // namespace heliograph::usd

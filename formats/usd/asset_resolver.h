@@ -1,0 +1,32 @@
+// Where layers and textures come from: plain files, or members of a .usdz package addressed as
+// "pkg.usdz[inner/path]". Relative asset paths resolve against the layer that authored them.
+#pragma once
+
+#include "formats/usd/usdz.h"
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace heliograph::usd {
+
+// Splits "pkg.usdz[inner]" into package and member; false for plain paths.
+bool splitPackagePath(const std::string& id, std::string& package, std::string& member);
+
+class AssetResolver {
+public:
+    // Resolves `authored` (as written in a layer) against the identifier of the authoring layer.
+    // Returns "" for an empty asset path.
+    std::string resolve(const std::string& authored, const std::string& anchorLayer) const;
+    // The bytes of a resolved asset, or nullopt when it does not exist.
+    std::optional<std::string> read(const std::string& resolved);
+    bool exists(const std::string& resolved);
+    // Opens the package at `path` (cached).
+    std::shared_ptr<const UsdzPackage> package(const std::string& path);
+
+private:
+    std::map<std::string, std::shared_ptr<const UsdzPackage>> packages_;
+};
+
+}  // namespace heliograph::usd
