@@ -5,6 +5,11 @@ add_library(heliograph_usd STATIC
   usdz.cpp
   asset_resolver.cpp
   stage.cpp
+  xform.cpp
+  gprims.cpp
+  attributes.cpp
+  shading.cpp
+  import.cpp
 )
 target_include_directories(heliograph_usd PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(heliograph_usd PUBLIC heliograph_scene heliograph_core glm::glm fmt::fmt nlohmann_json::nlohmann_json)

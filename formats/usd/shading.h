@@ -1,0 +1,30 @@
+// UsdShade → scene::Material: Material → UsdPreviewSurface, its textures (UsdUVTexture),
+// primvar readers and UsdTransform2d.
+#pragma once
+
+#include "formats/scene.h"
+#include "formats/usd/stage.h"
+
+#include <string>
+#include <vector>
+
+namespace heliograph::usd {
+
+struct ConvertedMaterial {
+    scene::Material material;
+    std::string stPrimvar;             // varname of the primvar reader feeding texture st, if any
+    bool diffuseFromPrimvar = false;   // diffuseColor driven by a primvar reader (displayColor)
+};
+
+// Converts the Material prim `material`. Unsupported networks fall back to the preview defaults;
+// notes go to `warnings`.
+ConvertedMaterial convertMaterial(const Stage& stage, const Prim& material, std::vector<std::string>& warnings);
+
+// The shader prim behind Material `outputs:surface` (through NodeGraphs), or nullptr.
+const Prim* surfaceShader(const Stage& stage, const Prim& material);
+
+// Specular-workflow colours to metallic-roughness (the glTF spec-gloss → metal-rough conversion):
+// solves metallic from perceived diffuse and specular brightness, then the base colour.
+void specularToMetallic(const glm::vec3& diffuse, const glm::vec3& specular, glm::vec3& baseColor, float& metallic);
+
+}  // namespace heliograph::usd
