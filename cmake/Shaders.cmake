@@ -14,7 +14,7 @@ function(heliograph_add_shaders)
       OUTPUT ${spv}
       COMMAND ${CMAKE_COMMAND} -E make_directory ${spv_dir}
       COMMAND Vulkan::glslangValidator --target-env vulkan1.2 -I${S_ROOT}/common
-              --depfile ${spv}.d -o ${spv} ${src} > ${spv}.log || (cat ${spv}.log && false)
+              --depfile ${spv}.d -o ${spv} ${src}
       DEPENDS ${src}
       DEPFILE ${spv}.d
       COMMENT "glslang ${rel}"

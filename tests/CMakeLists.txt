@@ -8,6 +8,10 @@ target_compile_definitions(heliograph_test_support PRIVATE
   HELIOGRAPH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_link_libraries(heliograph_test_support PUBLIC GTest::gtest)
 
+# The shared GPU fixture (a device under the validation layers, a pool, a Baker).
+add_library(heliograph_gpu_test_support STATIC support/gpu_fixture.cpp)
+target_link_libraries(heliograph_gpu_test_support PUBLIC heliograph_test_support heliograph_bake)
+
 # heliograph_test(name SOURCES ... LIBS ... [LABELS ...])
 # Every test case is its own ctest entry; Vulkan tests run under the validation layers.
 function(heliograph_test name)

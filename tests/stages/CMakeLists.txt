@@ -1,2 +1,3 @@
 # Tests of stages/: one subdirectory per stage library, mirroring the source tree.
 add_subdirectory(subdivide)
+add_subdirectory(bake)

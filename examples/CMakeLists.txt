@@ -1,0 +1,1 @@
+# examples/: the project's own inputs (see README)

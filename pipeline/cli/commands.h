@@ -1,0 +1,24 @@
+// Each subcommand registers itself on the CLI11 app and returns the callback that runs it
+// after parsing. The callback returns the process exit status.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <memory>
+
+namespace heliograph::cli {
+
+using Command = std::function<int()>;
+
+// Options every GPU command shares.
+struct GpuOptions {
+    std::string device;  // --device NAME|INDEX (else $HELIOGRAPH_DEVICE, else automatic)
+    bool validation = false;
+};
+void addGpuOptions(CLI::App& cmd, GpuOptions& options);
+
+Command registerBake(CLI::App& app);
+Command registerDoctor(CLI::App& app);
+
+}  // namespace heliograph::cli

@@ -1,0 +1,11 @@
+#include "pipeline/cli/commands.h"
+
+namespace heliograph::cli {
+
+void addGpuOptions(CLI::App& cmd, GpuOptions& o) {
+    cmd.add_option("--device", o.device,
+                   "Vulkan device by index or name substring (default: $HELIOGRAPH_DEVICE, else a GPU, else lavapipe)");
+    cmd.add_flag("--validation", o.validation, "enable the Khronos validation layers (also HELIOGRAPH_VALIDATION=1)");
+}
+
+}  // namespace heliograph::cli

@@ -1,0 +1,40 @@
+// heliograph: the command-line front end. Subcommands live in cmd_*.cpp; this file maps
+// failures to exit statuses: 2 for bad input (one line naming the file), 1 for anything else.
+#include "pipeline/cli/commands.h"
+#include "pipeline/core/error.h"
+
+#include <cstdio>
+#include <map>
+
+int main(int argc, char** argv) {
+    CLI::App app{"heliograph: bakes image-based lighting from HDR environments and renders PBR turntables of "
+                 "USD and glTF scenes on Vulkan (lavapipe by default)."};
+    app.require_subcommand(1);
+    app.set_version_flag("--version", "heliograph 0.1.0");
+    std::map<CLI::App*, heliograph::cli::Command> commands;
+    auto add = [&](heliograph::cli::Command (*reg)(CLI::App&)) {
+        std::size_t before = app.get_subcommands({}).size();
+        auto cmd = reg(app);
+        commands[app.get_subcommands({})[before]] = std::move(cmd);
+    };
+    add(&heliograph::cli::registerBake);
+    add(&heliograph::cli::registerDoctor);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        int code = app.exit(e);
+        // Usage mistakes are bad input (2); --help and --version are successes (0).
+        return code == 0 ? 0 : 2;
+    }
+    try {
+        for (auto& [sub, run] : commands)
+            if (sub->parsed()) return run();
+    } catch (const heliograph::InputError& e) {
+        std::fprintf(stderr, "heliograph: error: %s\n", e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "heliograph: internal error: %s\n", e.what());
+        return 1;
+    }
+    return 1;
+}

@@ -1,0 +1,55 @@
+// Push-constant blocks shared by the bake's C++ and GLSL, so the two layouts cannot drift.
+// Members are 4-byte scalars only: std430 push-constant layout then equals the C++ layout.
+#ifndef HELIOGRAPH_BAKE_INTERFACE_H
+#define HELIOGRAPH_BAKE_INTERFACE_H
+
+#ifdef __cplusplus
+#include <cstdint>
+namespace heliograph::bake {
+using uint = std::uint32_t;
+#endif
+
+struct EquirectToCubePush {
+    uint faceSize;      // output cube face size (texels)
+    uint subsamples;    // n: n x n supersamples per cube texel (anti-aliasing)
+    float intensity;    // multiplies the source radiance
+    float rotationCos;  // rotation of the environment about +Y: lookup = R(-angle) * direction
+    float rotationSin;
+};
+
+struct DownsamplePush {
+    uint dstSize;  // destination mip face size; the source mip is twice as large
+};
+
+// Irradiance and GGX prefiltering share one kernel: out = scale * sum_i w_i L(T*s_i.xyz, lod_i).
+struct ConvolvePush {
+    uint faceSize;       // output face size
+    uint sampleCount;    // entries in the sample table
+    uint rotatePerTexel; // 1: rotate the sample set about N by a per-texel hashed angle
+    float weightScale;   // 1 / sum of weights
+    uint mirror;         // 1: roughness 0, copy the radiance in direction N (lod 0), ignore samples
+};
+
+struct BrdfLutPush {
+    uint size;         // LUT is size x size: x = NdotV, y = roughness, at texel centres
+    uint sampleCount;  // Hammersley points per texel (sampled method)
+    uint method;       // 0 = GGX importance sampling, 1 = Gauss-Legendre quadrature in (cos theta_h, phi)
+};
+
+struct SkyPush {
+    uint width;
+    uint height;
+    uint subsamples;
+    float sunX, sunY, sunZ;     // unit direction towards the sun
+    float sunCosRadius;         // cos of the sun's angular radius
+    float sunR, sunG, sunB;     // sun radiance
+    float zenithR, zenithG, zenithB;
+    float horizonR, horizonG, horizonB;
+    float groundR, groundG, groundB;
+};
+
+#ifdef __cplusplus
+}  // namespace heliograph::bake
+#endif
+
+#endif

@@ -1,0 +1,42 @@
+// Writing a bake to disk: the four products as KTX2 (and EXR on request) plus the
+// environment.json manifest. The whole directory is staged under a temporary name and renamed
+// into place, so a failed bake leaves no partial output and keeps any earlier result intact.
+#pragma once
+
+#include "stages/bake/baker.h"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <string>
+
+namespace heliograph::bake {
+
+struct SourceInfo {
+    std::string type;  // "latlong" | "sky" | "texture"
+    std::string path;  // file for latlong
+    std::string contentHash;
+    std::uint32_t width = 0, height = 0;
+    nlohmann::json repairs = nlohmann::json::object();  // counts of repaired pixels
+    std::string skyParameters;                           // canonical SkyParams for "sky"
+};
+
+struct WriteOptions {
+    bool exr = false;  // also write lat-long EXR images of every product
+};
+
+// Chooses the KTX2 format for a float product: RGBA16F unless a value exceeds half range
+// (65504), then RGBA32F so a bright sun neither saturates nor overflows.
+std::uint32_t chooseRadianceFormat(const HostTexture& t);
+
+nlohmann::json settingsJson(const BakeSettings& s, const BakePlan& plan);
+
+// Writes products + manifest into `outDir` (replacing it atomically). Returns the manifest.
+nlohmann::json writeBakeProducts(const std::filesystem::path& outDir, const Baker& baker, const BakeResult& result,
+                                 const BakeSettings& settings, const SourceInfo& source, const WriteOptions& options,
+                                 nlohmann::json extra = nlohmann::json::object());
+
+// The BRDF LUT as a KTX2 texture (R16G16_SFLOAT) and back.
+void writeLutKtx2(const std::filesystem::path& path, const HostTexture& lut, const nlohmann::json& parameters);
+
+}  // namespace heliograph::bake

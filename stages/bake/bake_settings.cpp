@@ -1,0 +1,60 @@
+#include "stages/bake/bake_settings.h"
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <stdexcept>
+
+namespace heliograph::bake {
+
+BakeSettings BakeSettings::seed() {
+    BakeSettings s;
+    s.filteredImportanceSampling = false;
+    s.rotatePerTexel = false;
+    s.lutMethod = LutMethod::Sampled;
+    s.lutSamples = 1024;
+    s.prefilterSamples = 1024;
+    s.irradianceSamples = 2048;
+    s.preset = "seed";
+    return s;
+}
+
+BakePlan planBake(const BakeSettings& s, std::uint32_t sourceWidth, std::uint32_t sourceHeight) {
+    BakePlan p;
+    if (s.cubeSize) {
+        if (!std::has_single_bit(s.cubeSize)) throw std::invalid_argument("--cube-size must be a power of two");
+        p.cubeSize = s.cubeSize;
+    } else {
+        // Nearest power of two to height / 2 (in log space), at least 8.
+        double half = std::max(1.0, sourceHeight / 2.0);
+        p.cubeSize = std::max(8u, 1u << static_cast<unsigned>(std::lround(std::log2(half))));
+    }
+    p.envMips = static_cast<std::uint32_t>(std::bit_width(p.cubeSize));
+    if (s.mips) {
+        p.prefilteredMips = std::min(s.mips, p.envMips);
+    } else {
+        std::uint32_t toSixteen = p.cubeSize >= 16 ? static_cast<std::uint32_t>(std::bit_width(p.cubeSize / 16)) : 1;
+        p.prefilteredMips = std::min(std::max(toSixteen, 5u), p.envMips);
+    }
+    // Source texels per cube texel along one axis at a face centre: (2 / w) / (pi / H).
+    double ratio = (2.0 / p.cubeSize) / (3.14159265358979 / std::max(1u, sourceHeight));
+    p.subsamples = std::clamp(static_cast<std::uint32_t>(std::ceil(2.0 * ratio)), 2u, 16u);
+
+    auto chain = [](std::uint64_t size, std::uint32_t mips) {
+        std::uint64_t texels = 0;
+        for (std::uint32_t m = 0; m < mips; ++m) texels += std::max<std::uint64_t>(1, size >> m) * std::max<std::uint64_t>(1, size >> m);
+        return texels;
+    };
+    const std::uint64_t texel = 16;  // RGBA32F while baking
+    std::uint64_t source = std::uint64_t(sourceWidth) * sourceHeight * texel;
+    std::uint64_t env = chain(p.cubeSize, p.envMips) * 6 * texel;
+    std::uint64_t pre = chain(p.cubeSize, p.prefilteredMips) * 6 * texel;
+    std::uint64_t irr = std::uint64_t(s.irradianceSize) * s.irradianceSize * 6 * texel;
+    // Peak: source + its staging buffer during upload, plus every product, plus one readback
+    // buffer as large as the biggest mip.
+    std::uint64_t readback = std::uint64_t(p.cubeSize) * p.cubeSize * 6 * texel;
+    p.gpuBytes = 2 * source + env + pre + irr + readback;
+    return p;
+}
+
+}  // namespace heliograph::bake

@@ -1,0 +1,47 @@
+// Every parameter of a bake. Defaults follow the seed (1024 GGX samples, 32^2 irradiance with
+// ~2000 samples, 512^2 RG16F BRDF LUT) with the improvements the report chose; `seed()` is the
+// seed's method exactly (plain importance sampling from mip 0), kept as the baseline.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace heliograph::bake {
+
+enum class LutMethod { Sampled, Quadrature };
+
+struct BakeSettings {
+    std::uint32_t cubeSize = 0;  // 0: source height / 2 rounded to a power of two
+    std::uint32_t irradianceSize = 32;
+    std::uint32_t irradianceSamples = 2048;
+    std::uint32_t prefilterSamples = 1024;
+    std::uint32_t mips = 0;  // prefiltered mip count; 0: down to 16x16 and at least 5 levels
+    std::uint32_t lutSize = 512;
+    std::uint32_t lutSamples = 1024;  // Hammersley points (sampled) or nodes per axis (quadrature)
+    LutMethod lutMethod = LutMethod::Sampled;
+    bool filteredImportanceSampling = true;  // false: every sample reads mip 0 (the seed)
+    bool rotatePerTexel = false;
+    float intensity = 1.0f;
+    float rotateDegrees = 0.0f;  // environment rotation about the up axis (+Y)
+    std::string preset = "default";
+
+    static BakeSettings seed();
+};
+
+// Resolved sizes for a source of the given height.
+struct BakePlan {
+    std::uint32_t cubeSize = 0;
+    std::uint32_t envMips = 0;         // full chain
+    std::uint32_t prefilteredMips = 0;
+    std::uint32_t subsamples = 1;      // equirect -> cube supersampling per axis
+    std::uint64_t gpuBytes = 0;        // textures + staging the bake needs at its peak
+};
+
+BakePlan planBake(const BakeSettings& settings, std::uint32_t sourceWidth, std::uint32_t sourceHeight);
+
+// Roughness of prefiltered mip i of n (the mapping the renderer inverts: mip = r (n - 1)).
+inline double mipRoughness(std::uint32_t mip, std::uint32_t mipCount) {
+    return mipCount > 1 ? double(mip) / double(mipCount - 1) : 0.0;
+}
+
+}  // namespace heliograph::bake

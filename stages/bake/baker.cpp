@@ -1,0 +1,354 @@
+#include "stages/bake/baker.h"
+
+#include "pipeline/core/error.h"
+#include "pipeline/gpu/buffer.h"
+#include "pipeline/gpu/gpu_timer.h"
+#include "pipeline/gpu/vk_check.h"
+#include "shaders/common/bake_interface.h"
+#include "stages/bake/sample_tables.h"
+
+#include <Imath/half.h>
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <numbers>
+
+namespace heliograph::bake {
+namespace {
+
+using gpu::DescriptorWrite;
+
+constexpr VkFormat kWorkFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+constexpr VkImageUsageFlags kCubeUsage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
+                                         VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+constexpr VkImageLayout kGeneral = VK_IMAGE_LAYOUT_GENERAL;
+constexpr VkImageLayout kReadOnly = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+
+template <typename T>
+std::unique_ptr<gpu::Buffer> tableBuffer(const std::shared_ptr<const gpu::Device>& device, const std::vector<T>& data) {
+    auto b = std::make_unique<gpu::Buffer>(device, std::max<VkDeviceSize>(16, data.size() * sizeof(T)),
+                                           VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    if (!data.empty()) b->write(std::span<const T>(data));
+    return b;
+}
+
+}  // namespace
+
+struct Baker::Pipelines {
+    gpu::ComputePipeline equirect, downsample, convolve, brdf, sky;
+    VkSampler equirectSampler, cubeSampler, nearestSampler;
+    gpu::GpuTimer timer;
+    const gpu::Device& device;
+
+    explicit Pipelines(const std::shared_ptr<const gpu::Device>& d)
+        : equirect(d, "bake/equirect_to_cube.comp",
+                   {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
+                   sizeof(EquirectToCubePush)),
+          downsample(d, "bake/downsample_cube.comp",
+                     {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}, sizeof(DownsamplePush)),
+          convolve(d, "bake/convolve.comp",
+                   {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
+                    VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+                   sizeof(ConvolvePush)),
+          brdf(d, "bake/brdf_lut.comp", {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+               sizeof(BrdfLutPush)),
+          sky(d, "bake/sky.comp", {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}, sizeof(SkyPush)),
+          equirectSampler(gpu::createSampler(*d, VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_NEAREST,
+                                             VK_SAMPLER_ADDRESS_MODE_REPEAT, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, 0.0f)),
+          cubeSampler(gpu::createSampler(*d, VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_LINEAR,
+                                         VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
+                                         VK_LOD_CLAMP_NONE)),
+          nearestSampler(gpu::createSampler(*d, VK_FILTER_NEAREST, VK_SAMPLER_MIPMAP_MODE_NEAREST,
+                                            VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
+                                            VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, 0.0f)),
+          timer(d, 4),
+          device(*d) {}
+
+    ~Pipelines() {
+        gpu::destroySampler(device, equirectSampler);
+        gpu::destroySampler(device, cubeSampler);
+        gpu::destroySampler(device, nearestSampler);
+    }
+};
+
+Baker::Baker(std::shared_ptr<const gpu::Device> device, std::shared_ptr<gpu::TexturePool> pool)
+    : device_(std::move(device)), pool_(std::move(pool)), p_(std::make_unique<Pipelines>(device_)) {}
+
+Baker::~Baker() = default;
+
+PassTiming Baker::runPass(const std::string& name, const std::function<void(VkCommandBuffer)>& record) {
+    auto start = std::chrono::steady_clock::now();
+    device_->submitAndWait([&](VkCommandBuffer cmd) {
+        p_->timer.reset(cmd);
+        // Passes are separate submissions: order this one after everything the last one wrote.
+        gpu::computeToComputeBarrier(cmd);
+        p_->timer.begin(cmd, name);
+        record(cmd);
+        p_->timer.end(cmd);
+    });
+    PassTiming t{name};
+    t.wallMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    auto r = p_->timer.results();
+    if (!r.empty()) t.gpuMs = r.front().second;
+    return t;
+}
+
+std::shared_ptr<const gpu::Texture> Baker::uploadLatLong(const float* rgba, std::uint32_t width, std::uint32_t height) {
+    const VkDeviceSize bytes = VkDeviceSize(width) * height * 16;
+    auto tex = pool_->alloc2D(width, height, kWorkFormat, 1,
+                              VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
+    gpu::Buffer staging(device_, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
+    std::memcpy(staging.mapped(), rgba, bytes);
+    device_->submitAndWait([&](VkCommandBuffer cmd) {
+        gpu::imageBarrier(cmd, *tex, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
+        gpu::copyBufferToTexture(cmd, staging, 0, *tex, 0);
+        gpu::imageBarrier(cmd, *tex, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, kReadOnly);
+    });
+    return tex;
+}
+
+BakeResult Baker::bakeLatLong(const float* rgba, std::uint32_t width, std::uint32_t height, const BakeSettings& settings,
+                              std::shared_ptr<const gpu::Texture> brdfLut, const std::string& sourceName) {
+    BakePlan plan = planBake(settings, width, height);
+    if (!pool_->fits(plan.gpuBytes))
+        throw InputError(sourceName, fmt::format("{}x{} lat-long needs {:.0f} MiB of GPU memory to bake at cube size "
+                                                 "{}; the device budget is {:.0f} MiB",
+                                                 width, height, plan.gpuBytes / 1048576.0, plan.cubeSize,
+                                                 pool_->budget() / 1048576.0));
+    auto upload = std::chrono::steady_clock::now();
+    auto source = uploadLatLong(rgba, width, height);
+    double uploadMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - upload).count();
+    BakeResult r = bakeTexture(std::move(source), settings, std::move(brdfLut), sourceName);
+    r.passes.insert(r.passes.begin(), PassTiming{"upload", 0.0, uploadMs});
+    return r;
+}
+
+BakeResult Baker::bakeTexture(std::shared_ptr<const gpu::Texture> equirect, const BakeSettings& settings,
+                              std::shared_ptr<const gpu::Texture> brdfLut, const std::string& sourceName) {
+    const std::uint32_t srcW = equirect->desc().width, srcH = equirect->desc().height;
+    BakeResult result;
+    BakePlan& plan = result.plan;
+    plan = planBake(settings, srcW, srcH);
+    // The source is already resident; the rest of the plan must still fit.
+    if (!pool_->fits(plan.gpuBytes - 2 * std::uint64_t(srcW) * srcH * 16))
+        throw InputError(sourceName, fmt::format("baking at cube size {} needs {:.0f} MiB of GPU memory; the device "
+                                                 "budget is {:.0f} MiB",
+                                                 plan.cubeSize, plan.gpuBytes / 1048576.0, pool_->budget() / 1048576.0));
+    p_->equirect.resetSets();
+    p_->downsample.resetSets();
+    p_->convolve.resetSets();
+    const std::uint32_t size = plan.cubeSize;
+
+    // Pass 1: equirect -> cube mip 0.
+    auto env = pool_->allocCubemap(size, kWorkFormat, plan.envMips, kCubeUsage);
+    {
+        EquirectToCubePush push{size, plan.subsamples, settings.intensity,
+                                float(std::cos(settings.rotateDegrees * std::numbers::pi / 180.0)),
+                                float(std::sin(settings.rotateDegrees * std::numbers::pi / 180.0))};
+        VkDescriptorSet set = p_->equirect.makeSet(
+            {DescriptorWrite::sampled(equirect->view(), p_->equirectSampler), DescriptorWrite::storageImage(env->storageView(0))});
+        result.passes.push_back(runPass("equirect_to_cube", [&](VkCommandBuffer cmd) {
+            gpu::imageBarrier(cmd, *env, VK_IMAGE_LAYOUT_UNDEFINED, kGeneral);
+            p_->equirect.bind(cmd, set, &push, sizeof push);
+            p_->equirect.dispatch2D(cmd, size, size, 6);
+        }));
+    }
+    // The environment's mip chain (sampled by filtered importance sampling and by the renderer).
+    {
+        std::vector<VkDescriptorSet> sets;
+        for (std::uint32_t m = 1; m < plan.envMips; ++m)
+            sets.push_back(p_->downsample.makeSet({DescriptorWrite::sampled(env->storageView(m - 1), p_->nearestSampler, kGeneral),
+                                                   DescriptorWrite::storageImage(env->storageView(m))}));
+        result.passes.push_back(runPass("environment_mips", [&](VkCommandBuffer cmd) {
+            for (std::uint32_t m = 1; m < plan.envMips; ++m) {
+                gpu::computeToComputeBarrier(cmd);
+                DownsamplePush push{std::max(1u, size >> m)};
+                p_->downsample.bind(cmd, sets[m - 1], &push, sizeof push);
+                p_->downsample.dispatch2D(cmd, push.dstSize, push.dstSize, 6);
+            }
+            gpu::computeToComputeBarrier(cmd);
+        }));
+    }
+    const bool fis = settings.filteredImportanceSampling;
+
+    // Pass 2: irradiance.
+    auto irradiance = pool_->allocCubemap(settings.irradianceSize, kWorkFormat, 1, kCubeUsage);
+    {
+        SampleTable table = irradianceSamples(settings.irradianceSamples, size, plan.envMips, fis);
+        auto buf = tableBuffer(device_, table.data);
+        VkDescriptorSet set = p_->convolve.makeSet({DescriptorWrite::sampled(env->view(), p_->cubeSampler, kGeneral),
+                                                    DescriptorWrite::storageImage(irradiance->storageView(0)),
+                                                    DescriptorWrite::storageBuffer(buf->handle())});
+        ConvolvePush push{settings.irradianceSize, table.count, settings.rotatePerTexel ? 1u : 0u,
+                          float(1.0 / table.weightSum), 0u};
+        result.passes.push_back(runPass("irradiance", [&](VkCommandBuffer cmd) {
+            gpu::imageBarrier(cmd, *irradiance, VK_IMAGE_LAYOUT_UNDEFINED, kGeneral);
+            p_->convolve.bind(cmd, set, &push, sizeof push);
+            p_->convolve.dispatch2D(cmd, push.faceSize, push.faceSize, 6);
+        }));
+    }
+
+    // Pass 3: prefiltered GGX mips; mip 0 is the environment (roughness 0 is a mirror).
+    auto prefiltered = pool_->allocCubemap(size, kWorkFormat, plan.prefilteredMips, kCubeUsage);
+    result.passes.push_back(runPass("prefilter_mip0", [&](VkCommandBuffer cmd) {
+        gpu::imageBarrier(cmd, *prefiltered, VK_IMAGE_LAYOUT_UNDEFINED, kGeneral);
+        VkImageCopy region{};
+        region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 6};
+        region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 6};
+        region.extent = {size, size, 1};
+        vkCmdCopyImage(cmd, env->image(), kGeneral, prefiltered->image(), kGeneral, 1, &region);
+    }));
+    for (std::uint32_t m = 1; m < plan.prefilteredMips; ++m) {
+        double roughness = mipRoughness(m, plan.prefilteredMips);
+        SampleTable table = ggxSamples(settings.prefilterSamples, roughness, size, plan.envMips, fis);
+        auto buf = tableBuffer(device_, table.data);
+        VkDescriptorSet set = p_->convolve.makeSet({DescriptorWrite::sampled(env->view(), p_->cubeSampler, kGeneral),
+                                                    DescriptorWrite::storageImage(prefiltered->storageView(m)),
+                                                    DescriptorWrite::storageBuffer(buf->handle())});
+        ConvolvePush push{std::max(1u, size >> m), table.count, settings.rotatePerTexel ? 1u : 0u,
+                          float(1.0 / table.weightSum), 0u};
+        result.passes.push_back(runPass(fmt::format("prefilter_mip{}", m), [&](VkCommandBuffer cmd) {
+            p_->convolve.bind(cmd, set, &push, sizeof push);
+            p_->convolve.dispatch2D(cmd, push.faceSize, push.faceSize, 6);
+        }));
+    }
+    // Products rest in SHADER_READ_ONLY_OPTIMAL: readback and the renderer expect it.
+    device_->submitAndWait([&](VkCommandBuffer cmd) {
+        for (const auto* t : {env.get(), irradiance.get(), prefiltered.get()}) gpu::imageBarrier(cmd, *t, kGeneral, kReadOnly);
+    });
+
+    auto out = std::make_shared<Environment>();
+    out->env_cube = env;
+    out->irradiance = irradiance;
+    out->prefiltered = prefiltered;
+    out->prefiltered_mip_count = plan.prefilteredMips;
+    out->brdf_lut = std::move(brdfLut);
+    out->intensity = 1.0f;  // --intensity is baked into the radiance; LightProbe rescales at runtime
+    result.environment = std::move(out);
+    return result;
+}
+
+std::shared_ptr<const gpu::Texture> Baker::generateSky(const SkyParams& sky, std::uint32_t height, PassTiming* timing) {
+    p_->sky.resetSets();
+    const std::uint32_t width = 2 * height;
+    auto tex = pool_->alloc2D(width, height, kWorkFormat, 1,
+                              VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
+    glm::dvec3 s = sky.sunDirection();
+    glm::vec3 sun = sky.sunColor * sky.sunIntensity;
+    // A disc a fraction of a pixel wide needs more subsamples to keep its energy.
+    double pixelDeg = 180.0 / height;
+    std::uint32_t n = std::clamp(static_cast<std::uint32_t>(std::ceil(4.0 * pixelDeg / sky.sunSize)), 4u, 16u);
+    SkyPush push{width, height, n, float(s.x), float(s.y), float(s.z),
+                 float(std::cos(0.5 * sky.sunSize * std::numbers::pi / 180.0)), sun.x, sun.y, sun.z,
+                 sky.zenith.x, sky.zenith.y, sky.zenith.z, sky.horizon.x, sky.horizon.y, sky.horizon.z,
+                 sky.ground.x, sky.ground.y, sky.ground.z};
+    VkDescriptorSet set = p_->sky.makeSet({DescriptorWrite::storageImage(tex->view())});
+    PassTiming t = runPass("sky", [&](VkCommandBuffer cmd) {
+        gpu::imageBarrier(cmd, *tex, VK_IMAGE_LAYOUT_UNDEFINED, kGeneral);
+        p_->sky.bind(cmd, set, &push, sizeof push);
+        p_->sky.dispatch2D(cmd, width, height, 1);
+        gpu::imageBarrier(cmd, *tex, kGeneral, kReadOnly);
+    });
+    if (timing) *timing = t;
+    return tex;
+}
+
+BakeResult Baker::bakeSky(const SkyParams& sky, const BakeSettings& settings, std::shared_ptr<const gpu::Texture> brdfLut) {
+    // The sky is generated at twice the cube's resolution along a meridian (height = 2 x cube),
+    // the same ratio a loaded HDR gets by default.
+    std::uint32_t cube = settings.cubeSize ? settings.cubeSize : 256;
+    PassTiming skyTiming;
+    auto latlong = generateSky(sky, 2 * cube, &skyTiming);
+    BakeSettings s = settings;
+    s.cubeSize = cube;
+    BakeResult r = bakeTexture(std::move(latlong), s, std::move(brdfLut), "SkyLight(" + sky.canonical() + ")");
+    r.passes.insert(r.passes.begin(), skyTiming);
+    return r;
+}
+
+std::shared_ptr<const gpu::Texture> Baker::bakeBrdfLut(const BakeSettings& settings, PassTiming* timing) {
+    p_->brdf.resetSets();
+    const std::uint32_t size = settings.lutSize;
+    auto scratch = pool_->alloc2D(size, size, kWorkFormat, 1,
+                                  VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
+    std::vector<float> nodes;
+    if (settings.lutMethod == LutMethod::Quadrature)
+        for (auto [x, w] : gaussLegendre(settings.lutSamples)) nodes.insert(nodes.end(), {float(x), float(w)});
+    auto buf = tableBuffer(device_, nodes);
+    VkDescriptorSet set = p_->brdf.makeSet({DescriptorWrite::storageImage(scratch->view()), DescriptorWrite::storageBuffer(buf->handle())});
+    BrdfLutPush push{size, settings.lutSamples, settings.lutMethod == LutMethod::Quadrature ? 1u : 0u};
+    PassTiming t = runPass("brdf_lut", [&](VkCommandBuffer cmd) {
+        gpu::imageBarrier(cmd, *scratch, VK_IMAGE_LAYOUT_UNDEFINED, kGeneral);
+        p_->brdf.bind(cmd, set, &push, sizeof push);
+        p_->brdf.dispatch2D(cmd, size, size, 1);
+        gpu::imageBarrier(cmd, *scratch, kGeneral, kReadOnly);
+    });
+    HostTexture host = readback(*scratch);
+    std::vector<std::uint16_t> rg(std::size_t(size) * size * 2);
+    for (std::size_t i = 0; i < std::size_t(size) * size; ++i) {
+        rg[2 * i] = Imath::half(host.levels[0][4 * i]).bits();
+        rg[2 * i + 1] = Imath::half(host.levels[0][4 * i + 1]).bits();
+    }
+    auto lut = uploadBrdfLut(rg, size);
+    if (timing) *timing = t;
+    return lut;
+}
+
+std::shared_ptr<const gpu::Texture> Baker::uploadBrdfLut(const std::vector<std::uint16_t>& rgHalf, std::uint32_t size) {
+    auto lut = pool_->alloc2D(size, size, VK_FORMAT_R16G16_SFLOAT, 1,
+                              VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
+    gpu::Buffer staging(device_, rgHalf.size() * 2, VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
+    std::memcpy(staging.mapped(), rgHalf.data(), rgHalf.size() * 2);
+    device_->submitAndWait([&](VkCommandBuffer cmd) {
+        gpu::imageBarrier(cmd, *lut, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
+        gpu::copyBufferToTexture(cmd, staging, 0, *lut, 0);
+        gpu::imageBarrier(cmd, *lut, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, kReadOnly);
+    });
+    return lut;
+}
+
+HostTexture Baker::readback(const gpu::Texture& t) const {
+    const auto& d = t.desc();
+    const std::uint32_t texelBytes = gpu::formatTexelBytes(d.format);
+    HostTexture h;
+    h.width = d.width;
+    h.height = d.height;
+    h.faces = d.layers();
+    h.mips = d.mipCount;
+    h.channels = d.format == VK_FORMAT_R16G16_SFLOAT ? 2 : 4;
+    if (d.format != VK_FORMAT_R32G32B32A32_SFLOAT && d.format != VK_FORMAT_R16G16_SFLOAT)
+        throw std::logic_error("readback supports RGBA32F and RG16F textures");
+    std::vector<VkDeviceSize> offsets;
+    VkDeviceSize total = 0;
+    for (std::uint32_t m = 0; m < d.mipCount; ++m) {
+        offsets.push_back(total);
+        total += VkDeviceSize(std::max(1u, d.width >> m)) * std::max(1u, d.height >> m) * h.faces * texelBytes;
+    }
+    gpu::Buffer staging(device_, total, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+    device_->submitAndWait([&](VkCommandBuffer cmd) {
+        gpu::imageBarrier(cmd, t, kReadOnly, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+        for (std::uint32_t m = 0; m < d.mipCount; ++m) gpu::copyTextureToBuffer(cmd, t, m, staging, offsets[m]);
+        gpu::imageBarrier(cmd, t, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, kReadOnly);
+    });
+    for (std::uint32_t m = 0; m < d.mipCount; ++m) {
+        std::size_t texels = std::size_t(std::max(1u, d.width >> m)) * std::max(1u, d.height >> m) * h.faces;
+        std::vector<float> level(texels * h.channels);
+        const auto* src = static_cast<const std::uint8_t*>(staging.mapped()) + offsets[m];
+        if (texelBytes == 16) {
+            std::memcpy(level.data(), src, level.size() * sizeof(float));
+        } else {
+            const auto* halves = reinterpret_cast<const std::uint16_t*>(src);
+            for (std::size_t i = 0; i < level.size(); ++i) {
+                Imath::half hv;
+                hv.setBits(halves[i]);
+                level[i] = float(hv);
+            }
+        }
+        h.levels.push_back(std::move(level));
+    }
+    return h;
+}
+
+}  // namespace heliograph::bake

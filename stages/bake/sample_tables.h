@@ -1,0 +1,38 @@
+// The per-texel sample sets of the irradiance and prefilter passes, computed once per pass on
+// the CPU in double precision and read by shaders/bake/convolve.comp. Each sample is two vec4:
+// (tangent-space direction xyz, source mip), (weight, 0, 0, 0); z is along the texel's N.
+#pragma once
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+namespace heliograph::bake {
+
+struct SampleTable {
+    std::vector<float> data;  // 8 floats per sample
+    std::uint32_t count = 0;
+    double weightSum = 0.0;
+};
+
+// Hammersley point i of n, the same sequence as shaders/common/hammersley.glsl.
+void hammersley(std::uint32_t i, std::uint32_t n, double& x, double& y);
+
+// Filtered importance sampling (Krivanek & Colbert 2008; Filament's K = 4): the mip whose texel
+// solid angle matches the sample's share of the sphere, lod = 0.5 log2(Omega_s / Omega_p) + 1,
+// Omega_s = 1 / (n pdf), Omega_p = 4 pi / (6 envSize^2); clamped to [0, maxLod].
+double filteredLod(double pdf, std::uint32_t n, std::uint32_t envSize, double maxLod);
+
+// Cosine-weighted hemisphere samples for irradiance (E / pi = mean of L). fis = false: lod 0.
+SampleTable irradianceSamples(std::uint32_t n, std::uint32_t envSize, std::uint32_t envMips, bool fis);
+
+// GGX samples for prefiltered radiance with v = n (Karis' assumption): L = reflect(-N, H),
+// weight NoL; samples under the horizon are dropped. fis = false: lod 0 (the seed's method).
+SampleTable ggxSamples(std::uint32_t n, double roughness, std::uint32_t envSize, std::uint32_t envMips, bool fis);
+
+}  // namespace heliograph::bake
+
+namespace heliograph::bake {
+// Gauss-Legendre nodes and weights on [0, 1] (n points; exact for polynomials of degree 2n - 1).
+std::vector<std::pair<double, double>> gaussLegendre(std::uint32_t n);
+}  // namespace heliograph::bake

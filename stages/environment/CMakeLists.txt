@@ -1,0 +1,3 @@
+add_library(heliograph_environment INTERFACE)
+target_include_directories(heliograph_environment INTERFACE ${CMAKE_SOURCE_DIR})
+target_link_libraries(heliograph_environment INTERFACE heliograph_gpu)

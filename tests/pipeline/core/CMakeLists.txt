@@ -1,0 +1,4 @@
+heliograph_test(heliograph_core_tests
+  SOURCES atomic_file_test.cpp error_test.cpp
+  LIBS heliograph_core
+  LABELS unit)
