@@ -1,0 +1,17 @@
+// glTF 2.0 import (.gltf with external or data-URI buffers, .glb) into the neutral scene model.
+#pragma once
+
+#include "formats/scene.h"
+
+#include <filesystem>
+
+namespace heliograph::gltf {
+
+// Reads `path` (.gltf or .glb; other extensions are sniffed by the glb magic) into a Scene:
+// one scene::Mesh per primitive (scheme None, triangles, V flipped to the lower-left origin), one
+// Instance per (node, primitive), materials with their textures, KHR_lights_punctual lights and
+// cameras placed by their nodes. upAxis Y, metersPerUnit 1. Every accessor is bounds-checked:
+// malformed files throw InputError naming the file, never read out of range.
+scene::Scene importGltf(const std::filesystem::path& path);
+
+}  // namespace heliograph::gltf
