@@ -93,7 +93,7 @@ std::size_t triangles(const scene::Scene& s) {
 
 // ---- Shared sample assets --------------------------------------------------------------------
 
-TEST(GltfImport, EverySharedAssetImportsAndTriangulates) {
+TEST(gltfImport, EverySharedAssetImportsAndTriangulates) {
     HELIOGRAPH_REQUIRE_SHARED_ASSETS(assets);
     int files = 0;
     for (const auto& e : fs::recursive_directory_iterator(assets / "gltf")) {
@@ -122,7 +122,7 @@ TEST(GltfImport, EverySharedAssetImportsAndTriangulates) {
     EXPECT_GE(files, 1);
 }
 
-TEST(GltfImport, Box) {
+TEST(gltfImport, Box) {
     HELIOGRAPH_REQUIRE_SHARED_ASSETS(assets);
     const scene::Scene s = importGltf(assets / "gltf/Box/glTF-Binary/Box.glb");
     ASSERT_EQ(s.meshes.size(), 1u);
@@ -143,7 +143,7 @@ TEST(GltfImport, Box) {
     EXPECT_EQ(t.indices.size(), 36u);
 }
 
-TEST(GltfImport, MetalRoughSpheresNoTextures) {
+TEST(gltfImport, MetalRoughSpheresNoTextures) {
     HELIOGRAPH_REQUIRE_SHARED_ASSETS(assets);
     const scene::Scene s = importGltf(assets / "gltf/MetalRoughSpheresNoTextures/glTF-Binary/MetalRoughSpheresNoTextures.glb");
     // 102 meshes with 123 primitives in all; 98 materials, and 25 label primitives without one
@@ -161,7 +161,7 @@ TEST(GltfImport, MetalRoughSpheresNoTextures) {
     EXPECT_EQ(defaults, 25);
 }
 
-TEST(GltfImport, BoxTexturedHasItsBaseColorTexture) {
+TEST(gltfImport, BoxTexturedHasItsBaseColorTexture) {
     HELIOGRAPH_REQUIRE_SHARED_ASSETS(assets);
     const scene::Scene s = importGltf(assets / "gltf/BoxTextured/glTF-Binary/BoxTextured.glb");
     ASSERT_EQ(s.materials.size(), 1u);
@@ -178,7 +178,7 @@ TEST(GltfImport, BoxTexturedHasItsBaseColorTexture) {
     ASSERT_EQ(m.st.values.size(), m.points.size());
 }
 
-TEST(GltfImport, ExternalTexturesResolveToFiles) {
+TEST(gltfImport, ExternalTexturesResolveToFiles) {
     HELIOGRAPH_REQUIRE_SHARED_ASSETS(assets);
     const fs::path file = assets / "gltf/WaterBottle/glTF/WaterBottle.gltf";
     const scene::Scene s = importGltf(file);
@@ -203,7 +203,7 @@ TEST(GltfImport, ExternalTexturesResolveToFiles) {
 
 // ---- The hand-written file: material extensions, lights, cameras ----------------------------
 
-TEST(GltfImport, TextureTransformAndExtensions) {
+TEST(gltfImport, TextureTransformAndExtensions) {
     const scene::Scene s = importGltf(test::testData() / "gltf/texture_transform.gltf");
     ASSERT_EQ(s.materials.size(), 1u);
     const scene::Material& m = s.materials[0];
@@ -291,7 +291,7 @@ TEST(GltfImport, TextureTransformAndExtensions) {
 
 // ---- Hand-made glb files ---------------------------------------------------------------------
 
-TEST(GltfImport, MinimalGlbWithColoursAndDefaultMaterial) {
+TEST(gltfImport, MinimalGlbWithColoursAndDefaultMaterial) {
     const fs::path f = writeFile("square.glb", glbBytes(squareJson(R"("attributes":{"POSITION":0,"COLOR_0":2},"indices":1)"), squareBin()));
     const scene::Scene s = importGltf(f);
     ASSERT_EQ(s.meshes.size(), 1u);
@@ -314,7 +314,7 @@ TEST(GltfImport, MinimalGlbWithColoursAndDefaultMaterial) {
     for (const glm::vec3& n : t.normals) EXPECT_NEAR(n.z, 1.0f, 1e-6f);  // faceted, counter-clockwise
 }
 
-TEST(GltfImport, StripsAndFansBecomeTriangles) {
+TEST(gltfImport, StripsAndFansBecomeTriangles) {
     // Strip 0 1 3 2 over the square and fan 0 1 2 3: two counter-clockwise triangles each.
     for (const auto& [mode, order] : {std::pair{5, std::vector<std::uint16_t>{0, 1, 3, 2}},
                                       std::pair{6, std::vector<std::uint16_t>{0, 1, 2, 3}}}) {
@@ -335,7 +335,7 @@ TEST(GltfImport, StripsAndFansBecomeTriangles) {
     }
 }
 
-TEST(GltfImport, PointsAndLinesAreSkippedWithAWarning) {
+TEST(gltfImport, PointsAndLinesAreSkippedWithAWarning) {
     const fs::path f = writeFile("lines.glb", glbBytes(squareJson(R"("attributes":{"POSITION":0},"mode":1)"), squareBin()));
     const scene::Scene s = importGltf(f);
     EXPECT_TRUE(s.meshes.empty());
@@ -344,7 +344,7 @@ TEST(GltfImport, PointsAndLinesAreSkippedWithAWarning) {
     EXPECT_NE(s.warnings[0].find("lines"), std::string::npos);
 }
 
-TEST(GltfImport, SparseAccessorsApply) {
+TEST(gltfImport, SparseAccessorsApply) {
     // Base positions from view 0; sparse: index 2 (ubyte in view 1's first byte... use the
     // colour bytes as a one-byte index 255? no: a dedicated layout) — index 3 replaced by (5,5,5).
     std::vector<std::uint8_t> bin = squareBin();
@@ -368,7 +368,7 @@ TEST(GltfImport, SparseAccessorsApply) {
     EXPECT_EQ(s.meshes[0].points[1], glm::vec3(1, 0, 0));
 }
 
-TEST(GltfImport, NodeCyclesTerminate) {
+TEST(gltfImport, NodeCyclesTerminate) {
     const fs::path f = writeFile("cycle.glb", glbBytes(squareJson(R"("attributes":{"POSITION":0},"indices":1)",
                                                                   R"({"bufferView":0,"componentType":5126,"count":4,"type":"VEC3"},
                                                                      {"bufferView":1,"componentType":5123,"count":6,"type":"SCALAR"})",
@@ -384,7 +384,7 @@ TEST(GltfImport, NodeCyclesTerminate) {
     }
 }
 
-TEST(GltfImport, CorruptFilesAreInputErrors) {
+TEST(gltfImport, CorruptFilesAreInputErrors) {
     const std::vector<std::uint8_t> good = glbBytes(squareJson(), squareBin());
     ASSERT_NO_THROW(importGltf(writeFile("good.glb", good)));
 

@@ -76,7 +76,7 @@ void expectInsideConvexCage(const Mesh& m, const TriangleMesh& t, float eps = 1e
     }
 }
 
-TEST(Refine, CubeHasSixTimesFourToTheLevelQuads) {
+TEST(subdivideRefine, CubeHasSixTimesFourToTheLevelQuads) {
     for (int level = 0; level <= 3; ++level) {
         const TriangleMesh t = refineMesh(cube(), level);
         const std::size_t quads = 6u << (2 * level);
@@ -89,7 +89,7 @@ TEST(Refine, CubeHasSixTimesFourToTheLevelQuads) {
     }
 }
 
-TEST(Refine, LimitSurfaceLiesInsideTheCage) {
+TEST(subdivideRefine, LimitSurfaceLiesInsideTheCage) {
     const Mesh m = cube();
     const TriangleMesh t = refineMesh(m, 3);
     for (const glm::vec3& p : t.positions) {
@@ -109,7 +109,7 @@ TEST(Refine, LimitSurfaceLiesInsideTheCage) {
     expectInsideConvexCage(prism, tp);
 }
 
-TEST(Refine, LimitNormalsPointOutwardAndAreUnit) {
+TEST(subdivideRefine, LimitNormalsPointOutwardAndAreUnit) {
     const TriangleMesh t = refineMesh(cube(), 2);
     for (std::size_t i = 0; i < t.positions.size(); ++i) {
         EXPECT_NEAR(glm::length(t.normals[i]), 1.0f, 1e-4f);
@@ -123,7 +123,7 @@ TEST(Refine, LimitNormalsPointOutwardAndAreUnit) {
     }
 }
 
-TEST(Refine, LeftHandedFlipsNormalsAndWinding) {
+TEST(subdivideRefine, LeftHandedFlipsNormalsAndWinding) {
     Mesh m = cube();
     m.leftHanded = true;
     const TriangleMesh t = refineMesh(m, 2);
@@ -139,7 +139,7 @@ TEST(Refine, LeftHandedFlipsNormalsAndWinding) {
     for (std::size_t i = 0; i < f.positions.size(); ++i) EXPECT_LT(glm::dot(f.normals[i], f.positions[i]), 0.0f);
 }
 
-TEST(Refine, InfinitelySharpCreasesKeepCubeEdgesStraight) {
+TEST(subdivideRefine, InfinitelySharpCreasesKeepCubeEdgesStraight) {
     Mesh m = cube();
     // All 12 edges, one crease each, at USD's SHARPNESS_INFINITE.
     const int edges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6}, {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
@@ -188,7 +188,7 @@ TEST(Refine, InfinitelySharpCreasesKeepCubeEdgesStraight) {
     for (std::size_t i = 0; i < a.positions.size(); ++i) EXPECT_EQ(d.positions[i], smooth.positions[i]);
 }
 
-TEST(Refine, MismatchedCreaseDataIsIgnoredWithAWarning) {
+TEST(subdivideRefine, MismatchedCreaseDataIsIgnoredWithAWarning) {
     Mesh m = cube();
     m.subdivision.creaseIndices = {0, 1, 2};
     m.subdivision.creaseLengths = {3};
@@ -211,7 +211,7 @@ TEST(Refine, MismatchedCreaseDataIsIgnoredWithAWarning) {
     EXPECT_EQ(warnings.size(), 1u);
 }
 
-TEST(Refine, HolesRemoveFaces) {
+TEST(subdivideRefine, HolesRemoveFaces) {
     Mesh m = cube();
     m.subdivision.holeIndices = {0, 3};
     for (int level = 0; level <= 2; ++level) {
@@ -228,7 +228,7 @@ TEST(Refine, HolesRemoveFaces) {
     EXPECT_EQ(warnings.size(), 1u);
 }
 
-TEST(Refine, InfinitelySharpCornerKeepsItsVertex) {
+TEST(subdivideRefine, InfinitelySharpCornerKeepsItsVertex) {
     Mesh m = cube();
     m.subdivision.cornerIndices = {6};
     m.subdivision.cornerSharpnesses = {10.0f};
@@ -240,7 +240,7 @@ TEST(Refine, InfinitelySharpCornerKeepsItsVertex) {
     for (const glm::vec3& p : s.positions) EXPECT_GT(glm::length(p - glm::vec3(1, 1, 1)), 0.1f);
 }
 
-TEST(Refine, BilinearKeepsPointsOnTheCageFaces) {
+TEST(subdivideRefine, BilinearKeepsPointsOnTheCageFaces) {
     const TriangleMesh t = refineMesh(cube(SubdivisionScheme::Bilinear), 2);
     EXPECT_EQ(triangleCount(t), 2u * 96u);
     for (const glm::vec3& p : t.positions)
@@ -248,7 +248,7 @@ TEST(Refine, BilinearKeepsPointsOnTheCageFaces) {
     for (std::size_t i = 0; i < t.normals.size(); ++i) EXPECT_GT(glm::dot(t.normals[i], t.positions[i]), 0.0f);
 }
 
-TEST(Refine, LoopOnTetrahedronAndOctahedron) {
+TEST(subdivideRefine, LoopOnTetrahedronAndOctahedron) {
     for (const Mesh& m : {tetrahedron(), octahedron()}) {
         for (int level = 0; level <= 3; ++level) {
             const TriangleMesh t = refineMesh(m, level);
@@ -262,7 +262,7 @@ TEST(Refine, LoopOnTetrahedronAndOctahedron) {
     }
 }
 
-TEST(Refine, LoopNeedsTriangles) {
+TEST(subdivideRefine, LoopNeedsTriangles) {
     Mesh m = cube(SubdivisionScheme::Loop);
     try {
         refineMesh(m, 1);
@@ -273,7 +273,7 @@ TEST(Refine, LoopNeedsTriangles) {
     }
 }
 
-TEST(Refine, SchemeNoneIsFacetedWithoutNormals) {
+TEST(subdivideRefine, SchemeNoneIsFacetedWithoutNormals) {
     const TriangleMesh t = refineMesh(cube(SubdivisionScheme::None), 3);  // level is ignored
     EXPECT_EQ(triangleCount(t), 12u);
     EXPECT_EQ(t.positions.size(), 24u);  // each corner split per face
@@ -285,7 +285,7 @@ TEST(Refine, SchemeNoneIsFacetedWithoutNormals) {
     }
 }
 
-TEST(Refine, SchemeNoneUsesAuthoredNormals) {
+TEST(subdivideRefine, SchemeNoneUsesAuthoredNormals) {
     Mesh m = cube(SubdivisionScheme::None);
     for (const glm::vec3& p : m.points) m.normals.values.push_back(glm::normalize(p));
     TriangleMesh t = refineMesh(m, 0);
@@ -321,7 +321,7 @@ TEST(Refine, SchemeNoneUsesAuthoredNormals) {
     EXPECT_NEAR(t.normals[0].z, 1.0f, 1e-6f);
 }
 
-TEST(Refine, InvalidTopologyIsAnInputErrorNamingTheMesh) {
+TEST(subdivideRefine, InvalidTopologyIsAnInputErrorNamingTheMesh) {
     auto expectError = [](Mesh m, const char* what) {
         m.name = "/World/Bad";
         for (int level : {0, 2}) {
@@ -360,7 +360,7 @@ TEST(Refine, InvalidTopologyIsAnInputErrorNamingTheMesh) {
     expectError(m, "huge count");
 }
 
-TEST(Refine, DegenerateAndNonManifoldCagesNeverCrash) {
+TEST(subdivideRefine, DegenerateAndNonManifoldCagesNeverCrash) {
     // Whatever OpenSubdiv makes of these, the answer is a mesh or an InputError.
     std::vector<Mesh> cages;
     Mesh m = cube();
@@ -417,7 +417,7 @@ Mesh atlasCube() {
     return m;
 }
 
-TEST(Refine, FaceVaryingSeamsAreNotSmeared) {
+TEST(subdivideRefine, FaceVaryingSeamsAreNotSmeared) {
     const Mesh m = atlasCube();
     for (int level = 1; level <= 3; ++level) {
         const TriangleMesh t = refineMesh(m, level);
@@ -453,7 +453,7 @@ TEST(Refine, FaceVaryingSeamsAreNotSmeared) {
     }
 }
 
-TEST(Refine, SharedUvsStaySmoothAcrossFaces) {
+TEST(subdivideRefine, SharedUvsStaySmoothAcrossFaces) {
     // Vertex-interpolated uv: no seams, so no split vertices.
     Mesh m = cube();
     for (const glm::vec3& p : m.points) m.st.values.push_back(glm::vec2(p.x, p.y) * 0.5f + 0.5f);
@@ -466,7 +466,7 @@ TEST(Refine, SharedUvsStaySmoothAcrossFaces) {
     }
 }
 
-TEST(Refine, ColoursRefineAsPrimvars) {
+TEST(subdivideRefine, ColoursRefineAsPrimvars) {
     Mesh m = cube();
     m.displayColor.values = {{0.25f, 0.5f, 0.75f}};
     m.displayColor.interpolation = scene::Interpolation::Constant;
@@ -498,7 +498,7 @@ TEST(Refine, ColoursRefineAsPrimvars) {
     EXPECT_EQ(values.size(), 6u);
 }
 
-TEST(Refine, MismatchedPrimvarIsDroppedWithAWarning) {
+TEST(subdivideRefine, MismatchedPrimvarIsDroppedWithAWarning) {
     Mesh m = cube();
     m.st.values = {{0, 0}, {1, 1}};  // vertex interpolation needs 8
     std::vector<std::string> warnings;
@@ -516,7 +516,7 @@ TEST(Refine, MismatchedPrimvarIsDroppedWithAWarning) {
     EXPECT_EQ(warnings.size(), 1u);
 }
 
-TEST(Refine, SubsetsBecomeMaterialRanges) {
+TEST(subdivideRefine, SubsetsBecomeMaterialRanges) {
     Mesh m = cube();
     m.material = 3;
     scene::GeomSubset top;
@@ -540,7 +540,7 @@ TEST(Refine, SubsetsBecomeMaterialRanges) {
     }
 }
 
-TEST(Refine, TangentsFollowTheUDirection) {
+TEST(subdivideRefine, TangentsFollowTheUDirection) {
     Mesh quad;
     quad.name = "quad";
     quad.subdivision.scheme = SubdivisionScheme::None;
@@ -574,7 +574,7 @@ TEST(Refine, TangentsFollowTheUDirection) {
         EXPECT_NEAR(glm::dot(glm::vec3(t.tangents[i]), t.normals[i]), 0.0f, 1e-4f);
 }
 
-TEST(Refine, ComplexityNamesMapToLevels) {
+TEST(subdivideRefine, ComplexityNamesMapToLevels) {
     EXPECT_EQ(complexityLevel("low"), 0);
     EXPECT_EQ(complexityLevel("medium"), 1);
     EXPECT_EQ(complexityLevel("high"), 2);
@@ -585,7 +585,7 @@ TEST(Refine, ComplexityNamesMapToLevels) {
     EXPECT_THROW(refineMesh(cube(), 9), InputError);
 }
 
-TEST(Refine, ErrorsNameTheSourceFileWhenGiven) {
+TEST(subdivideRefine, ErrorsNameTheSourceFileWhenGiven) {
     Mesh m = cube();
     m.faceVertexIndices[0] = 99;
     RefineOptions o;
@@ -599,7 +599,7 @@ TEST(Refine, ErrorsNameTheSourceFileWhenGiven) {
     }
 }
 
-TEST(Refine, EmptyMeshGivesEmptyTriangles) {
+TEST(subdivideRefine, EmptyMeshGivesEmptyTriangles) {
     Mesh m;
     m.name = "empty";
     const TriangleMesh t = refineMesh(m, 2);
