@@ -1,0 +1,5 @@
+heliograph_test(usd_parser_test SOURCES usd_parser_test.cpp LIBS heliograph_usd LABELS unit)
+heliograph_test(usd_composition_test SOURCES usd_composition_test.cpp LIBS heliograph_usd LABELS unit)
+heliograph_test(usd_import_test SOURCES usd_import_test.cpp usd_xform_test.cpp LIBS heliograph_usd LABELS unit)
+heliograph_test(usd_usdz_test SOURCES usd_usdz_test.cpp LIBS heliograph_usd LABELS unit)
+heliograph_test(usd_shared_assets_test SOURCES usd_shared_assets_test.cpp LIBS heliograph_usd LABELS unit)

@@ -1,0 +1,267 @@
+#include "formats/usd/gprims.h"
+#include "formats/usd/import.h"
+#include "formats/usd/shading.h"
+#include "pipeline/core/error.h"
+#include "tests/support/test_paths.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+using namespace heliograph;
+using namespace heliograph::usd;
+
+namespace {
+std::filesystem::path sceneFile() { return test::testData() / "usd" / "import" / "scene.usda"; }
+
+const scene::Mesh* meshNamed(const scene::Scene& s, const std::string& name) {
+    for (auto& m : s.meshes)
+        if (m.name == name) return &m;
+    return nullptr;
+}
+const scene::Instance* instanceOf(const scene::Scene& s, const std::string& path) {
+    for (auto& i : s.instances)
+        if (i.path == path) return &i;
+    return nullptr;
+}
+int materialNamed(const scene::Scene& s, const std::string& name) {
+    for (std::size_t i = 0; i < s.materials.size(); ++i)
+        if (s.materials[i].name == name) return static_cast<int>(i);
+    return -1;
+}
+
+std::filesystem::path writeLayer(const std::string& name, const std::string& text) {
+    auto path = test::scratchDir() / name;
+    std::ofstream(path) << text;
+    return path;
+}
+
+std::string meshLayer(const std::string& counts, const std::string& indices) {
+    return "#usda 1.0\ndef Mesh \"Bad\"\n{\n    point3f[] points = [(0,0,0), (1,0,0), (1,1,0), (0,1,0)]\n"
+           "    int[] faceVertexCounts = " + counts + "\n    int[] faceVertexIndices = " + indices + "\n}\n";
+}
+
+void expectTopologyError(const std::string& counts, const std::string& indices, const std::string& needle) {
+    auto path = writeLayer("bad.usda", meshLayer(counts, indices));
+    try {
+        importUsd(path);
+        FAIL() << "no error for " << counts << " / " << indices;
+    } catch (const InputError& e) {
+        std::string what = e.what();
+        EXPECT_NE(what.find("</Bad>"), std::string::npos) << what;
+        EXPECT_NE(what.find(needle), std::string::npos) << what;
+        EXPECT_EQ(e.where().file, path.string());
+        EXPECT_GT(e.where().line, 0);
+    }
+}
+}  // namespace
+
+TEST(UsdImport, StageMetadata) {
+    auto s = importUsd(sceneFile());
+    EXPECT_EQ(s.upAxis, scene::UpAxis::Z);
+    EXPECT_EQ(s.metersPerUnit, 1.0);
+    EXPECT_EQ(s.sourcePath, sceneFile().lexically_normal().string());
+}
+
+TEST(UsdImport, MeshAttributesAndSubdivisionTags) {
+    auto s = importUsd(sceneFile());
+    const scene::Mesh* m = meshNamed(s, "/World/Quad");
+    ASSERT_TRUE(m);
+    EXPECT_EQ(m->points.size(), 6u);
+    EXPECT_EQ(m->faceVertexCounts, (std::vector<int>{4, 4}));
+    EXPECT_EQ(m->faceVertexIndices.size(), 8u);
+    // primvars:normals wins over normals, with its indices and interpolation.
+    EXPECT_EQ(m->normals.interpolation, scene::Interpolation::Uniform);
+    EXPECT_EQ(m->normals.values.size(), 2u);
+    EXPECT_EQ(m->normals.indices, (std::vector<int>{0, 0}));
+    EXPECT_EQ(m->st.interpolation, scene::Interpolation::FaceVarying);
+    EXPECT_EQ(m->st.indices.size(), 8u);
+    EXPECT_EQ(m->displayColor.interpolation, scene::Interpolation::Constant);
+    EXPECT_EQ(m->displayColor.values.at(0), glm::vec3(1, 0, 0));
+    EXPECT_FLOAT_EQ(m->displayOpacity.values.at(0), 0.5f);
+    EXPECT_TRUE(m->leftHanded);
+    EXPECT_TRUE(m->doubleSided);
+    const auto& t = m->subdivision;
+    EXPECT_EQ(t.scheme, scene::SubdivisionScheme::Loop);
+    EXPECT_EQ(t.interpolateBoundary, "edgeOnly");
+    EXPECT_EQ(t.faceVaryingLinearInterpolation, "all");
+    EXPECT_EQ(t.triangleSubdivisionRule, "smooth");
+    EXPECT_EQ(t.cornerIndices, std::vector<int>{0});
+    EXPECT_EQ(t.cornerSharpnesses, std::vector<float>{10});
+    EXPECT_EQ(t.creaseIndices, (std::vector<int>{1, 2}));
+    EXPECT_EQ(t.creaseLengths, std::vector<int>{2});
+    EXPECT_EQ(t.creaseSharpnesses, std::vector<float>{3});
+    EXPECT_EQ(t.holeIndices, std::vector<int>{1});
+    ASSERT_EQ(m->subsets.size(), 1u);
+    EXPECT_EQ(m->subsets[0].faceIndices, std::vector<int>{0});
+    EXPECT_EQ(m->subsets[0].material, materialNamed(s, "/World/Looks/Textured"));
+    const scene::Instance* inst = instanceOf(s, "/World/Quad");
+    ASSERT_TRUE(inst);
+    EXPECT_EQ(inst->worldTransform[3], glm::dvec4(10, 0, 0, 1));
+}
+
+TEST(UsdImport, UnauthoredSchemeIsCatmullClark) {
+    auto s = importUsd(sceneFile());
+    const scene::Mesh* m = meshNamed(s, "/World/UvMapMesh");
+    ASSERT_TRUE(m);
+    EXPECT_EQ(m->subdivision.scheme, scene::SubdivisionScheme::CatmullClark);
+    EXPECT_EQ(m->subdivision.interpolateBoundary, "edgeAndCorner");
+}
+
+TEST(UsdImport, BindingsPreviewPurposeAndInheritance) {
+    auto s = importUsd(sceneFile());
+    const scene::Mesh* uv = meshNamed(s, "/World/UvMapMesh");
+    ASSERT_TRUE(uv);
+    EXPECT_EQ(uv->material, materialNamed(s, "/World/Looks/Textured"));  // :preview wins
+    // The st set follows the material's primvar reader varname.
+    ASSERT_EQ(uv->st.values.size(), 3u);
+    EXPECT_EQ(uv->st.values[1], glm::vec2(1, 0));
+    const scene::Mesh* quad = meshNamed(s, "/World/Quad");
+    EXPECT_EQ(quad->material, -1);
+    EXPECT_EQ(instanceOf(s, "/World/Quad")->materialOverride, materialNamed(s, "/World/Looks/Plastic"));
+}
+
+TEST(UsdImport, VisibilityAndPurpose) {
+    auto s = importUsd(sceneFile());
+    EXPECT_FALSE(meshNamed(s, "/World/Hidden/NotDrawn"));
+    EXPECT_FALSE(meshNamed(s, "/World/Proxy"));
+    EXPECT_TRUE(meshNamed(s, "/World/RenderPurpose"));
+}
+
+TEST(UsdImport, PreviewSurfaceAndTextures) {
+    auto s = importUsd(sceneFile());
+    int plastic = materialNamed(s, "/World/Looks/Plastic");
+    ASSERT_GE(plastic, 0);
+    const auto& p = s.materials[plastic];
+    EXPECT_EQ(p.baseColorFactor, glm::vec4(0.8f, 0.1f, 0.1f, 1.0f));
+    EXPECT_FLOAT_EQ(p.roughnessFactor, 0.25f);
+    EXPECT_FLOAT_EQ(p.metallicFactor, 0.0f);
+    EXPECT_FLOAT_EQ(p.ior, 1.5f);
+    EXPECT_EQ(p.alphaMode, scene::AlphaMode::Opaque);
+
+    const auto& t = s.materials.at(materialNamed(s, "/World/Looks/Textured"));
+    auto dir = (test::testData() / "usd" / "import" / "textures").lexically_normal();
+    EXPECT_EQ(t.baseColorTexture.path, (dir / "albedo.png").string());
+    EXPECT_EQ(t.baseColorTexture.channel, -1);
+    EXPECT_TRUE(t.baseColorTexture.srgb);
+    EXPECT_EQ(t.baseColorTexture.wrapS, scene::Wrap::Clamp);
+    EXPECT_EQ(t.baseColorTexture.wrapT, scene::Wrap::Mirror);
+    EXPECT_EQ(t.baseColorTexture.scale, glm::vec4(2, 2, 2, 1));
+    EXPECT_NEAR(t.baseColorTexture.transform.rotation, 1.5707963f, 1e-5f);
+    EXPECT_EQ(t.baseColorTexture.transform.scale, glm::vec2(2, 3));
+    EXPECT_EQ(t.baseColorTexture.transform.offset, glm::vec2(0.5f, 0.25f));
+    EXPECT_EQ(t.baseColorTexture.mimeType, "image/png");
+    EXPECT_EQ(t.roughnessTexture.channel, 1);
+    EXPECT_EQ(t.metallicTexture.channel, 2);
+    EXPECT_EQ(t.occlusionTexture.channel, 0);
+    EXPECT_FALSE(t.roughnessTexture.srgb);
+    EXPECT_EQ(t.alphaMode, scene::AlphaMode::Mask);
+    EXPECT_FLOAT_EQ(t.alphaCutoff, 0.5f);
+
+    // useSpecularWorkflow = 1: near-black diffuse with a gold specular colour becomes a metal.
+    int swIndex = materialNamed(s, "/World/Looks/SpecularWorkflow");
+    ASSERT_GE(swIndex, 0);
+    EXPECT_GT(s.materials[swIndex].metallicFactor, 0.9f);
+    EXPECT_NEAR(s.materials[swIndex].baseColorFactor.r, 0.9f, 0.05f);
+}
+
+TEST(UsdImport, SpecularWorkflowConversion) {
+    glm::vec3 base;
+    float metallic = -1;
+    specularToMetallic(glm::vec3(0.5f), glm::vec3(0.04f), base, metallic);
+    EXPECT_NEAR(metallic, 0.0f, 1e-3f);  // a dielectric stays dielectric
+    specularToMetallic(glm::vec3(0.0f), glm::vec3(0.9f, 0.8f, 0.3f), base, metallic);
+    EXPECT_GT(metallic, 0.9f);  // black diffuse + coloured specular is a metal
+    EXPECT_NEAR(base.r, 0.9f, 0.05f);
+}
+
+TEST(UsdImport, CameraAndLights) {
+    auto s = importUsd(sceneFile());
+    ASSERT_EQ(s.cameras.size(), 1u);
+    const auto& c = s.cameras[0];
+    EXPECT_FLOAT_EQ(c.focalLength, 35);
+    EXPECT_FLOAT_EQ(c.horizontalAperture, 36);
+    EXPECT_FLOAT_EQ(c.verticalAperture, 24);
+    EXPECT_FLOAT_EQ(c.nearClip, 0.1f);
+    EXPECT_FLOAT_EQ(c.farClip, 100);
+    EXPECT_EQ(c.worldTransform[3], glm::dvec4(0, 0, 5, 1));
+    ASSERT_EQ(s.lights.size(), 3u);
+    const auto& dome = s.lights[0];
+    EXPECT_EQ(dome.type, scene::LightType::Dome);
+    EXPECT_EQ(dome.textureFile, (test::testData() / "usd" / "import" / "textures" / "sky.exr").lexically_normal().string());
+    EXPECT_EQ(dome.textureFormat, "latlong");
+    EXPECT_FLOAT_EQ(dome.intensity, 2);
+    EXPECT_FLOAT_EQ(dome.exposure, 1);
+    EXPECT_EQ(dome.color, glm::vec3(1, 0.5f, 0.25f));
+    EXPECT_NEAR(dome.worldTransform[1][2], 1.0, 1e-12);  // rotateX 90 sends +Y to +Z
+    const auto& sun = s.lights[1];
+    EXPECT_EQ(sun.type, scene::LightType::Distant);
+    EXPECT_FLOAT_EQ(sun.angle, 1);        // legacy names without inputs:
+    EXPECT_FLOAT_EQ(sun.intensity, 3);
+    EXPECT_EQ(s.lights[2].type, scene::LightType::Sphere);
+    EXPECT_FLOAT_EQ(s.lights[2].radius, 0.25f);
+}
+
+TEST(UsdImport, GprimTessellationCounts) {
+    auto cube = tessellateCube(2);
+    EXPECT_EQ(cube.points.size(), 24u);
+    EXPECT_EQ(cube.faceVertexCounts.size(), 6u);
+    auto sphere = tessellateSphere(1);
+    EXPECT_EQ(sphere.points.size(), static_cast<std::size_t>(2 + (kGprimStacks - 1) * kGprimSlices));
+    EXPECT_EQ(sphere.faceVertexCounts.size(), static_cast<std::size_t>(kGprimStacks * kGprimSlices));
+    auto cyl = tessellateCylinder(1, 2, 2);
+    EXPECT_EQ(cyl.faceVertexCounts.size(), static_cast<std::size_t>(kGprimSlices + 2));
+    EXPECT_EQ(cyl.points.size(), static_cast<std::size_t>(4 * kGprimSlices));
+    auto cone = tessellateCone(1, 2, 2);
+    EXPECT_EQ(cone.faceVertexCounts.size(), static_cast<std::size_t>(kGprimSlices + 1));
+    auto capsule = tessellateCapsule(0.5, 1, 2);
+    EXPECT_EQ(capsule.faceVertexCounts.size(), static_cast<std::size_t>((kGprimStacks + 1) * kGprimSlices));
+    for (const scene::Mesh* m : {&cube, &sphere, &cyl, &cone, &capsule}) {
+        EXPECT_EQ(m->subdivision.scheme, scene::SubdivisionScheme::None);
+        EXPECT_EQ(m->normals.values.size(), m->points.size());
+        std::size_t sum = 0;
+        for (int c : m->faceVertexCounts) sum += c;
+        EXPECT_EQ(sum, m->faceVertexIndices.size());
+        for (int i : m->faceVertexIndices) EXPECT_LT(static_cast<std::size_t>(i), m->points.size());
+    }
+    // Sizes and axes: a unit-radius Z cylinder of height 2 spans z in [-1, 1]; an X one spans x.
+    auto xcyl = tessellateCylinder(1, 4, 0);
+    float maxX = 0;
+    for (auto& p : xcyl.points) maxX = std::max(maxX, p.x);
+    EXPECT_FLOAT_EQ(maxX, 2.0f);
+    float maxC = 0;
+    for (auto& p : cube.points) maxC = std::max(maxC, p.x);
+    EXPECT_FLOAT_EQ(maxC, 1.0f);
+}
+
+TEST(UsdImport, GprimsInScene) {
+    auto s = importUsd(sceneFile());
+    const scene::Mesh* ball = meshNamed(s, "/World/Ball");
+    ASSERT_TRUE(ball);
+    float r = 0;
+    for (auto& p : ball->points) r = std::max(r, glm::length(p));
+    EXPECT_NEAR(r, 2.0f, 1e-5f);
+    EXPECT_TRUE(meshNamed(s, "/World/Can"));
+    EXPECT_TRUE(meshNamed(s, "/World/Cone"));
+    EXPECT_TRUE(meshNamed(s, "/World/Pill"));
+    auto bounds = s.worldBounds();
+    EXPECT_FALSE(bounds.empty());
+}
+
+TEST(UsdImport, InvalidTopologyNamesThePrim) {
+    expectTopologyError("[4]", "[0, 1, 2, 7]", "outside the 4 points");
+    expectTopologyError("[4]", "[0, 1, 2]", "sum to 4");
+    expectTopologyError("[2, 2]", "[0, 1, 2, 3]", "at least 3");
+}
+
+TEST(UsdImport, BinaryCrateIsRefused) {
+    auto path = writeLayer("crate.usdc", std::string("PXR-USDC") + std::string(80, '\0'));
+    try {
+        importUsd(path);
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("binary USD (crate) is not supported yet"), std::string::npos);
+    }
+    auto usd = writeLayer("crate.usd", std::string("PXR-USDC") + std::string(80, '\0'));
+    EXPECT_THROW(importUsd(usd), InputError);
+}

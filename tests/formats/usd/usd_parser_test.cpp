@@ -1,0 +1,219 @@
+#include "formats/usd/parser.h"
+#include "pipeline/core/error.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+using namespace heliograph;
+using namespace heliograph::usd;
+
+namespace {
+std::shared_ptr<Layer> parse(const std::string& text) { return parseUsda(text, "test.usda"); }
+
+// Parses `text` expecting an InputError at line:column whose message contains `needle`.
+void expectError(const std::string& text, int line, int column, const std::string& needle) {
+    try {
+        parse(text);
+        FAIL() << "no error for:\n" << text;
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.where().file, "test.usda");
+        EXPECT_EQ(e.where().line, line) << e.what();
+        EXPECT_EQ(e.where().column, column) << e.what();
+        EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+    }
+}
+}  // namespace
+
+TEST(UsdParser, LayerMetadataAndFallbacks) {
+    auto l = parse(R"(#usda 1.0
+(
+    "A doc string"
+    defaultPrim = "World"
+    upAxis = "Z"
+    metersPerUnit = 1
+    timeCodesPerSecond = 30
+    customLayerData = { string creator = "me"; dictionary nested = { int n = 2 } }
+    hide_in_stage_window = false
+    subLayers = [@a.usda@ (offset = 10; scale = 2), @b.usda@]
+)
+)");
+    EXPECT_EQ(l->defaultPrim(), "World");
+    std::string s;
+    ASSERT_TRUE(l->meta("upAxis")->asString(s));
+    EXPECT_EQ(s, "Z");
+    double d;
+    ASSERT_TRUE(l->meta("metersPerUnit")->asDouble(d));
+    EXPECT_EQ(d, 1.0);
+    EXPECT_TRUE(l->meta("doc"));
+    EXPECT_TRUE(l->meta("hide_in_stage_window"));  // unknown metadata is kept
+    const Dictionary* cld = l->meta("customLayerData")->dictionary();
+    ASSERT_TRUE(cld);
+    ASSERT_TRUE(cld->find("nested") && cld->find("nested")->dictionary());
+    auto subs = l->meta("subLayers")->asStringList();
+    ASSERT_EQ(subs.size(), 2u);
+    EXPECT_EQ(subs[0], "a.usda");
+    ASSERT_EQ(l->subLayerPos.size(), 2u);
+    EXPECT_EQ(l->subLayerPos[0].line, 10);
+}
+
+TEST(UsdParser, PrimsPropertiesAndValues) {
+    auto l = parse(R"(#usda 1.0
+def Xform "World" (
+    kind = "group"
+    prepend apiSchemas = ["MaterialBindingAPI"]
+)
+{
+    // comment
+    /* block
+       comment */
+    custom uniform token[] names = ["a", 'b', """c
+d"""]
+    double3 xformOp:translate = (1, -2.5, 3e2)
+    float3[] primvars:st:indices = [(1, 2, 3), (4, 5, 6)] (interpolation = "faceVarying"; elementSize = 1)
+    int[] idx = [1, 2, -3]
+    double negZero = -0
+    float big = inf
+    float nope = None
+    matrix4d xformOp:transform = ((1,0,0,0),(0,1,0,0),(0,0,1,0),(5,6,7,1))
+    string esc = "tab\tquote\" hex\x41 oct\101"
+    asset file = @@@weird@path@@@
+    asset quoted = "tex.png"
+    rel material:binding = </World/Looks/M>
+    rel many = [<Child>, <../Other>]
+    token outputs:surface.connect = <.outputs:x>
+    float anim.timeSamples = { 2: 5, 1: 4.5, }
+    def "Child" {}
+}
+)");
+    const Spec* world = l->spec(SdfPath("/World"));
+    ASSERT_TRUE(world);
+    EXPECT_EQ(world->typeName, "Xform");
+    EXPECT_EQ(world->specifier, Specifier::Def);
+    EXPECT_EQ(world->primChildren, std::vector<std::string>{"Child"});
+    std::string s;
+    ASSERT_TRUE(world->field("kind")->asString(s));
+    EXPECT_EQ(s, "group");
+    ASSERT_TRUE(world->field("apiSchemas")->listOp());
+    EXPECT_EQ(world->field("apiSchemas")->listOp()->prepended.size(), 1u);
+
+    auto attr = [&](const std::string& n) { return l->spec(SdfPath("/World." + n)); };
+    ASSERT_TRUE(attr("names"));
+    EXPECT_EQ(attr("names")->typeName, "token[]");
+    auto names = attr("names")->field("default")->asStringList();
+    ASSERT_EQ(names.size(), 3u);
+    EXPECT_EQ(names[2], "c\nd");
+    EXPECT_EQ(attr("names")->field("variability")->get<Token>()->str, "uniform");
+    const NumArray* t = attr("xformOp:translate")->field("default")->numbers();
+    ASSERT_TRUE(t && t->tuple);
+    EXPECT_EQ(t->data, (std::vector<double>{1, -2.5, 300}));
+    const NumArray* st = attr("primvars:st:indices")->field("default")->numbers();
+    EXPECT_EQ(st->width, 3);
+    EXPECT_EQ(st->size(), 2u);
+    EXPECT_TRUE(attr("primvars:st:indices")->field("interpolation"));
+    EXPECT_EQ(*attr("idx")->field("default")->numbers()->data.rbegin(), -3);
+    EXPECT_TRUE(attr("negZero")->field("default")->get<double>());  // -0 stays a double
+    EXPECT_TRUE(std::isinf(*attr("big")->field("default")->get<double>()));
+    EXPECT_TRUE(attr("nope")->field("default")->isNone());
+    EXPECT_EQ(attr("xformOp:transform")->field("default")->numbers()->data.size(), 16u);
+    EXPECT_EQ(*attr("esc")->field("default")->get<std::string>(), "tab\tquote\" hexA octA");
+    EXPECT_EQ(attr("file")->field("default")->get<AssetPath>()->authored, "weird@path");
+    ASSERT_TRUE(attr("quoted")->field("default")->asString(s));
+    EXPECT_EQ(s, "tex.png");
+    auto targets = attr("many")->field("targetPaths")->listOp()->explicitItems;
+    ASSERT_EQ(targets.size(), 2u);
+    EXPECT_EQ(targets[0].get<SdfPath>()->str(), "/World/Child");
+    EXPECT_EQ(targets[1].get<SdfPath>()->str(), "/Other");
+    auto conn = attr("outputs:surface")->field("connectionPaths")->listOp()->explicitItems;
+    EXPECT_EQ(conn[0].get<SdfPath>()->str(), "/World.outputs:x");
+    const TimeSamples* ts = attr("anim")->field("timeSamples")->timeSamples();
+    ASSERT_TRUE(ts);
+    ASSERT_EQ(ts->samples.size(), 2u);
+    EXPECT_EQ(ts->samples[0].time, 1.0);
+}
+
+TEST(UsdParser, ArcsAndVariants) {
+    auto l = parse(R"(#sdf 1.4.32
+def "A" (
+    references = [@a.usda@</X> (offset = 1), </Local>, @b.usda@]
+    delete inherits = </C>
+    payload = None
+    variants = { string v = "one" }
+    variantSets = ["v"]
+)
+{
+    variantSet "v" = {
+        "one" (kind = "component") { def "InOne" {} }
+        "two" {}
+    }
+    reorder nameChildren = ["InOne"]
+}
+)");
+    const Spec* a = l->spec(SdfPath("/A"));
+    ASSERT_TRUE(a);
+    const ListOp* refs = a->field("references")->listOp();
+    ASSERT_TRUE(refs && refs->isExplicit);
+    ASSERT_EQ(refs->explicitItems.size(), 3u);
+    const Reference* r0 = refs->explicitItems[0].get<Reference>();
+    EXPECT_EQ(r0->assetPath, "a.usda");
+    EXPECT_EQ(r0->primPath.str(), "/X");
+    EXPECT_EQ(r0->offset, 1.0);
+    EXPECT_EQ(r0->line, 3);
+    EXPECT_TRUE(refs->explicitItems[1].get<Reference>()->assetPath.empty());
+    EXPECT_EQ(a->field("inherits")->listOp()->deleted.size(), 1u);
+    EXPECT_TRUE(a->field("payload")->listOp()->isExplicit);
+    EXPECT_EQ(a->variantSetChildren, std::vector<std::string>{"v"});
+    EXPECT_TRUE(l->spec(SdfPath("/A{v=one}")));
+    EXPECT_TRUE(l->spec(SdfPath("/A{v=one}InOne")));
+    EXPECT_TRUE(l->spec(SdfPath("/A{v=two}")));
+    EXPECT_TRUE(l->spec(SdfPath("/A{v=one}"))->field("kind"));
+}
+
+TEST(UsdParser, ErrorUnterminatedString) {
+    expectError("#usda 1.0\ndef \"A\" {\n    string s = \"abc\n}\n", 3, 16, "unterminated string");
+}
+
+TEST(UsdParser, ErrorUnterminatedBlock) {
+    expectError("#usda 1.0\ndef \"A\" {\n    def \"B\" {\n    }\n", 5, 1, "unterminated block");
+}
+
+TEST(UsdParser, ErrorWrongValueType) {
+    expectError("#usda 1.0\ndef \"A\" {\n    int count = \"three\"\n}\n", 3, 17, "wrong value type");
+    expectError("#usda 1.0\ndef \"A\" {\n    float3 p = (1, 2)\n}\n", 3, 16, "wrong value type");
+    expectError("#usda 1.0\ndef \"A\" {\n    point3f[] p = [1, 2]\n}\n", 3, 19, "wrong value type");
+}
+
+TEST(UsdParser, ErrorBadToken) {
+    expectError("#usda 1.0\ndef \"A\" {\n    int x = 1 $\n}\n", 3, 15, "unexpected character '$'");
+    expectError("#usda 1.0\nfoo \"A\" {}\n", 2, 1, "unexpected 'foo'");
+}
+
+TEST(UsdParser, ErrorMissingHeaderAndCrate) {
+    expectError("def \"A\" {}\n", 1, 1, "#usda");
+    try {
+        parse(std::string("PXR-USDC") + std::string(80, '\0'));
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("binary USD (crate) is not supported yet"), std::string::npos);
+    }
+}
+
+TEST(UsdParser, NestingDepthIsCapped) {
+    std::string deep = "#usda 1.0\ndef \"A\" {\n    int[] x = " + std::string(100000, '[');
+    expectError(deep, 3, 15 + kMaxNestingDepth - 1, "nesting deeper");
+    std::string prims = "#usda 1.0\n";
+    for (int i = 0; i < 2000; ++i) prims += "def \"P\" {\n";
+    EXPECT_THROW(parse(prims), InputError);
+}
+
+TEST(UsdParser, LargeArrayParsesQuickly) {
+    std::string text = "#usda 1.0\ndef Mesh \"M\" {\n    point3f[] points = [";
+    const int n = 200000;
+    for (int i = 0; i < n; ++i) text += "(0.125, -1.5, 3.25e1), ";
+    text += "]\n}\n";
+    auto l = parse(text);
+    const NumArray* p = l->spec(SdfPath("/M.points"))->field("default")->numbers();
+    ASSERT_EQ(p->size(), static_cast<std::size_t>(n));
+    EXPECT_EQ(p->data[3 * (n - 1) + 2], 32.5);
+}
