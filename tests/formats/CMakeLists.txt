@@ -2,3 +2,4 @@
 add_subdirectory(image)
 add_subdirectory(ktx2)
 add_subdirectory(gltf)
+add_subdirectory(usd)
