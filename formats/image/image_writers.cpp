@@ -1,0 +1,73 @@
+#include "formats/image/image_writers.h"
+
+#include <cstddef>
+#include <span>
+#include <stdexcept>
+#include <string>
+
+#include <OpenImageIO/filesystem.h>
+#include <OpenImageIO/imageio.h>
+
+#include "pipeline/core/atomic_file.h"
+
+namespace heliograph::image {
+namespace {
+
+void checkShape(const std::filesystem::path& path, int width, int height, int channels, std::size_t values) {
+    if (width <= 0 || height <= 0 || channels < 1 || channels > 4)
+        throw std::invalid_argument("cannot write " + path.string() + ": bad image shape " +
+                                    std::to_string(width) + "x" + std::to_string(height) + "x" +
+                                    std::to_string(channels));
+    if (values != static_cast<std::size_t>(width) * static_cast<std::size_t>(height) *
+                      static_cast<std::size_t>(channels))
+        throw std::invalid_argument("cannot write " + path.string() + ": pixel buffer size does not match " +
+                                    std::to_string(width) + "x" + std::to_string(height) + "x" +
+                                    std::to_string(channels));
+}
+
+// Encodes with the named OIIO plugin into memory, then writes the bytes atomically. The format is
+// chosen by name, not by the path's extension, so a ".tmp" or extension-less path still works.
+void encodeAndWrite(const std::filesystem::path& path, const char* formatName, const OIIO::ImageSpec& spec,
+                    const void* pixels) {
+    const std::string file = path.string();
+    auto out = OIIO::ImageOutput::create(formatName);
+    if (!out)
+        throw std::runtime_error("cannot write " + file + ": OpenImageIO has no " + formatName + " writer");
+    if (!out->supports("ioproxy"))
+        throw std::runtime_error("cannot write " + file + ": the " + std::string(formatName) +
+                                 " writer cannot encode to memory");
+    std::vector<unsigned char> bytes;
+    OIIO::Filesystem::IOVecOutput memory(bytes);
+    bool ok = out->set_ioproxy(&memory) && out->open(file, spec) && out->write_image(spec.format, pixels) &&
+              out->close();
+    std::string error = out->has_error() ? out->geterror() : std::string();
+    if (!ok || !error.empty())
+        throw std::runtime_error("cannot write " + file + ": " + (error.empty() ? "unknown error" : error));
+    writeFileAtomic(path, std::span<const std::uint8_t>(bytes.data(), bytes.size()));
+}
+
+}  // namespace
+
+void writeExr(const std::filesystem::path& path, const FloatImage& image) {
+    checkShape(path, image.width, image.height, image.channels, image.pixels.size());
+    OIIO::ImageSpec spec(image.width, image.height, image.channels, OIIO::TypeDesc::FLOAT);
+    if (image.channels == 1) spec.channelnames = {"Y"};
+    spec.attribute("compression", "zip");
+    encodeAndWrite(path, "openexr", spec, image.pixels.data());
+}
+
+void writePng(const std::filesystem::path& path, const std::vector<std::uint8_t>& rgba8, int width,
+              int height, int channels) {
+    checkShape(path, width, height, channels, rgba8.size());
+    OIIO::ImageSpec spec(width, height, channels, OIIO::TypeDesc::UINT8);
+    // The bytes are what the file should hold (PNG alpha is straight). Without this OIIO assumes
+    // premultiplied input and divides colour by alpha on the way out.
+    spec.attribute("oiio:UnassociatedAlpha", 1);
+    if (channels == 2) {
+        spec.channelnames = {"Y", "A"};
+        spec.alpha_channel = 1;
+    }
+    encodeAndWrite(path, "png", spec, rgba8.data());
+}
+
+}  // namespace heliograph::image

@@ -1,0 +1,64 @@
+#include "formats/image/latlong_loader.h"
+
+#include <cstddef>
+#include <cstdint>
+
+#include <fmt/format.h>
+
+#include "formats/image/oiio_read.h"
+#include "formats/image/orientation.h"
+#include "pipeline/core/error.h"
+
+namespace heliograph::image {
+namespace {
+
+constexpr int kChannels = 4;
+
+// Everything that can be refused from the header alone, before any pixel memory exists.
+void checkHeader(const std::string& file, const OIIO::ImageSpec& spec, const LoadLimits& limits) {
+    if (spec.width <= 0 || spec.height <= 0)
+        throw InputError(file, fmt::format("image has zero size ({}x{})", spec.width, spec.height));
+    if (spec.depth > 1) throw InputError(file, "volume images cannot be lat-long environments");
+    if (spec.nchannels <= 0) throw InputError(file, "image has no channels");
+    checkPixelLimit(file, static_cast<std::uint64_t>(spec.width), static_cast<std::uint64_t>(spec.height),
+                    kChannels * sizeof(float), limits);
+    if (static_cast<std::int64_t>(spec.width) != 2 * static_cast<std::int64_t>(spec.height))
+        throw InputError(
+            file, fmt::format("lat-long images must be 2:1, this one is {}x{}", spec.width, spec.height));
+}
+
+}  // namespace
+
+LatLongImage loadLatLong(const std::filesystem::path& path, const LoadLimits& limits) {
+    const std::string file = path.string();
+    auto in = detail::openImage(path);
+    const OIIO::ImageSpec& spec = in->spec();
+    checkHeader(file, spec, limits);
+
+    // Grey (and grey + alpha) read one channel; everything else its first three. Reading straight
+    // into the RGBA buffer with a pixel stride avoids a second full-size copy.
+    const int colourChannels = spec.nchannels >= 3 ? 3 : 1;
+    LatLongImage result;
+    result.path = file;
+    FloatImage& image = result.image;
+    image.width = spec.width;
+    image.height = spec.height;
+    image.channels = kChannels;
+    image.pixels.assign(
+        static_cast<std::size_t>(spec.width) * static_cast<std::size_t>(spec.height) * kChannels, 1.0f);
+    detail::readPixels(*in, path, 0, colourChannels, image.pixels.data(),
+                       static_cast<OIIO::stride_t>(kChannels * sizeof(float)));
+    const int orientation = detail::orientationOf(spec);
+    in->close();
+    reorientToNormal(image, orientation);
+
+    // Repair before replicating grey, so each float of the file is counted once.
+    result.repairs = repairPixels(image, colourChannels);
+    if (colourChannels == 1) {
+        for (std::size_t i = 0; i < image.pixels.size(); i += kChannels)
+            image.pixels[i + 1] = image.pixels[i + 2] = image.pixels[i];
+    }
+    return result;
+}
+
+}  // namespace heliograph::image

@@ -1,0 +1,27 @@
+// Loading an equirectangular (lat-long) environment: Radiance .hdr, OpenEXR, or anything else
+// OpenImageIO reads. The result is always RGBA float with alpha 1, its bad values repaired.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "formats/image/float_image.h"
+#include "formats/image/load_limits.h"
+#include "formats/image/pixel_repair.h"
+
+namespace heliograph::image {
+
+struct LatLongImage {
+    FloatImage image;      // RGBA, 4 channels, alpha = 1; width == 2 * height
+    PixelRepairs repairs;  // what was replaced, per float of the colour channels read
+    std::string path;      // the file it came from, for messages and reports
+};
+
+// path:   the image file.
+// limits: largest image accepted, checked against the header before pixels are allocated.
+// Throws InputError (one line, naming the file) for an unreadable, corrupt or truncated file, a
+// zero-sized or oversized image, or one that is not exactly 2:1. One channel is grey (copied to
+// RGB), two are grey + alpha, three or more give RGB; any alpha in the file is ignored.
+LatLongImage loadLatLong(const std::filesystem::path& path, const LoadLimits& limits = {});
+
+}  // namespace heliograph::image
