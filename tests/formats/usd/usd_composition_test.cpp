@@ -27,7 +27,7 @@ std::vector<std::string> strings(const std::vector<SdfPath>& paths) {
 }
 }  // namespace
 
-TEST(UsdComposition, SublayerOrderAndAssetAnchoring) {
+TEST(usdComposition, SublayerOrderAndAssetAnchoring) {
     auto stage = Stage::open(data("sublayer_root.usda"));
     EXPECT_EQ(number(*stage, "/World", "value"), 2);     // the first sublayer is stronger
     EXPECT_EQ(number(*stage, "/World", "weakOnly"), 3);
@@ -47,7 +47,7 @@ TEST(UsdComposition, SublayerOrderAndAssetAnchoring) {
     EXPECT_EQ(stage->resolveAsset(*tex, *layer), data("sub/textures/wood.png"));
 }
 
-TEST(UsdComposition, ExternalReferenceByDefaultPrimAndPath) {
+TEST(usdComposition, ExternalReferenceByDefaultPrimAndPath) {
     auto stage = Stage::open(data("references.usda"));
     EXPECT_EQ(number(*stage, "/World/ByDefaultPrim", "level"), 1);
     EXPECT_TRUE(stage->find(SdfPath("/World/ByDefaultPrim/Looks/Gold")));
@@ -56,18 +56,18 @@ TEST(UsdComposition, ExternalReferenceByDefaultPrimAndPath) {
     EXPECT_FALSE(stage->find(SdfPath("/World/ByPath/Looks")));
 }
 
-TEST(UsdComposition, InternalReference) {
+TEST(usdComposition, InternalReference) {
     auto stage = Stage::open(data("references.usda"));
     EXPECT_EQ(number(*stage, "/World/Internal", "fromTemplate"), 5);
     EXPECT_TRUE(stage->find(SdfPath("/World/Internal/Child")));
 }
 
-TEST(UsdComposition, PayloadIsLoaded) {
+TEST(usdComposition, PayloadIsLoaded) {
     auto stage = Stage::open(data("references.usda"));
     EXPECT_EQ(number(*stage, "/World/WithPayload", "level"), 7);
 }
 
-TEST(UsdComposition, VariantSelectionNestedAndAcrossArcs) {
+TEST(usdComposition, VariantSelectionNestedAndAcrossArcs) {
     auto stage = Stage::open(data("variants.usda"));
     const Prim* geo = stage->find(SdfPath("/Model/Geo"));
     ASSERT_TRUE(geo);
@@ -77,7 +77,7 @@ TEST(UsdComposition, VariantSelectionNestedAndAcrossArcs) {
     EXPECT_EQ(number(*stage, "/Referencing/Geo", "radius"), 3);
 }
 
-TEST(UsdComposition, VariantSelectionOverrideFromOptions) {
+TEST(usdComposition, VariantSelectionOverrideFromOptions) {
     StageOptions options;
     options.variantSelections["shape"] = "square";
     auto stage = Stage::open(data("variants.usda"), options);
@@ -87,7 +87,7 @@ TEST(UsdComposition, VariantSelectionOverrideFromOptions) {
     EXPECT_EQ(number(*stage, "/Model/Geo", "radius"), 3);
 }
 
-TEST(UsdComposition, InheritsFromClass) {
+TEST(usdComposition, InheritsFromClass) {
     auto stage = Stage::open(data("inherits.usda"));
     EXPECT_EQ(number(*stage, "/Instance", "fromClass"), 1);
     EXPECT_EQ(number(*stage, "/Instance", "shared"), 2);
@@ -98,7 +98,7 @@ TEST(UsdComposition, InheritsFromClass) {
     EXPECT_TRUE(stage->find(SdfPath("/_Base/ClassChild"))->abstract);
 }
 
-TEST(UsdComposition, OverAndActive) {
+TEST(usdComposition, OverAndActive) {
     auto over = Stage::open(data("over_root.usda"));
     EXPECT_EQ(number(*over, "/Thing", "v"), 5);
     EXPECT_EQ(number(*over, "/Thing", "baseOnly"), 2);
@@ -117,7 +117,7 @@ TEST(UsdComposition, OverAndActive) {
     EXPECT_FALSE(active);
 }
 
-TEST(UsdComposition, ListOpDeletePrependAppend) {
+TEST(usdComposition, ListOpDeletePrependAppend) {
     auto stage = Stage::open(data("listops.usda"));
     const Prim* t = stage->find(SdfPath("/Target"));
     ASSERT_TRUE(t);
@@ -126,7 +126,7 @@ TEST(UsdComposition, ListOpDeletePrependAppend) {
     EXPECT_EQ(strings(stage->relationshipTargets(*e, "items")), std::vector<std::string>{"/A"});
 }
 
-TEST(UsdComposition, ApplyListOpSemantics) {
+TEST(usdComposition, ApplyListOpSemantics) {
     ListOp op;
     op.prepended = {Token{"x"}};
     op.appended = {Token{"a"}};
@@ -143,7 +143,7 @@ TEST(UsdComposition, ApplyListOpSemantics) {
     EXPECT_EQ(applyListOp(expl, weaker).size(), 1u);
 }
 
-TEST(UsdComposition, RelationshipAndConnectionTargetsAreTranslated) {
+TEST(usdComposition, RelationshipAndConnectionTargetsAreTranslated) {
     auto stage = Stage::open(data("relationships_root.usda"));
     const Prim* body = stage->find(SdfPath("/World/Asset/Body"));
     ASSERT_TRUE(body);
@@ -153,7 +153,7 @@ TEST(UsdComposition, RelationshipAndConnectionTargetsAreTranslated) {
               std::vector<std::string>{"/World/Asset/Looks/Gold.outputs:surface"});
 }
 
-TEST(UsdComposition, ReferenceCycleIsAnInputError) {
+TEST(usdComposition, ReferenceCycleIsAnInputError) {
     try {
         Stage::open(data("cycle_a.usda"));
         FAIL() << "no cycle error";
@@ -163,7 +163,7 @@ TEST(UsdComposition, ReferenceCycleIsAnInputError) {
     }
 }
 
-TEST(UsdComposition, MissingLayerNamesTheReferencingFileAndLine) {
+TEST(usdComposition, MissingLayerNamesTheReferencingFileAndLine) {
     try {
         Stage::open(data("missing_layer.usda"));
         FAIL() << "no error";
@@ -174,7 +174,7 @@ TEST(UsdComposition, MissingLayerNamesTheReferencingFileAndLine) {
     }
 }
 
-TEST(UsdComposition, SdfPathOperations) {
+TEST(usdComposition, SdfPathOperations) {
     SdfPath p("/A{v=s}B.attr");
     EXPECT_EQ(p.primPath().str(), "/A{v=s}B");
     EXPECT_EQ(p.propertyName(), "attr");

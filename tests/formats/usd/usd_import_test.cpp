@@ -56,14 +56,14 @@ void expectTopologyError(const std::string& counts, const std::string& indices, 
 }
 }  // namespace
 
-TEST(UsdImport, StageMetadata) {
+TEST(usdImport, StageMetadata) {
     auto s = importUsd(sceneFile());
     EXPECT_EQ(s.upAxis, scene::UpAxis::Z);
     EXPECT_EQ(s.metersPerUnit, 1.0);
     EXPECT_EQ(s.sourcePath, sceneFile().lexically_normal().string());
 }
 
-TEST(UsdImport, MeshAttributesAndSubdivisionTags) {
+TEST(usdImport, MeshAttributesAndSubdivisionTags) {
     auto s = importUsd(sceneFile());
     const scene::Mesh* m = meshNamed(s, "/World/Quad");
     ASSERT_TRUE(m);
@@ -100,7 +100,7 @@ TEST(UsdImport, MeshAttributesAndSubdivisionTags) {
     EXPECT_EQ(inst->worldTransform[3], glm::dvec4(10, 0, 0, 1));
 }
 
-TEST(UsdImport, UnauthoredSchemeIsCatmullClark) {
+TEST(usdImport, UnauthoredSchemeIsCatmullClark) {
     auto s = importUsd(sceneFile());
     const scene::Mesh* m = meshNamed(s, "/World/UvMapMesh");
     ASSERT_TRUE(m);
@@ -108,7 +108,7 @@ TEST(UsdImport, UnauthoredSchemeIsCatmullClark) {
     EXPECT_EQ(m->subdivision.interpolateBoundary, "edgeAndCorner");
 }
 
-TEST(UsdImport, BindingsPreviewPurposeAndInheritance) {
+TEST(usdImport, BindingsPreviewPurposeAndInheritance) {
     auto s = importUsd(sceneFile());
     const scene::Mesh* uv = meshNamed(s, "/World/UvMapMesh");
     ASSERT_TRUE(uv);
@@ -121,14 +121,14 @@ TEST(UsdImport, BindingsPreviewPurposeAndInheritance) {
     EXPECT_EQ(instanceOf(s, "/World/Quad")->materialOverride, materialNamed(s, "/World/Looks/Plastic"));
 }
 
-TEST(UsdImport, VisibilityAndPurpose) {
+TEST(usdImport, VisibilityAndPurpose) {
     auto s = importUsd(sceneFile());
     EXPECT_FALSE(meshNamed(s, "/World/Hidden/NotDrawn"));
     EXPECT_FALSE(meshNamed(s, "/World/Proxy"));
     EXPECT_TRUE(meshNamed(s, "/World/RenderPurpose"));
 }
 
-TEST(UsdImport, PreviewSurfaceAndTextures) {
+TEST(usdImport, PreviewSurfaceAndTextures) {
     auto s = importUsd(sceneFile());
     int plastic = materialNamed(s, "/World/Looks/Plastic");
     ASSERT_GE(plastic, 0);
@@ -165,7 +165,7 @@ TEST(UsdImport, PreviewSurfaceAndTextures) {
     EXPECT_NEAR(s.materials[swIndex].baseColorFactor.r, 0.9f, 0.05f);
 }
 
-TEST(UsdImport, SpecularWorkflowConversion) {
+TEST(usdImport, SpecularWorkflowConversion) {
     glm::vec3 base;
     float metallic = -1;
     specularToMetallic(glm::vec3(0.5f), glm::vec3(0.04f), base, metallic);
@@ -175,7 +175,7 @@ TEST(UsdImport, SpecularWorkflowConversion) {
     EXPECT_NEAR(base.r, 0.9f, 0.05f);
 }
 
-TEST(UsdImport, CameraAndLights) {
+TEST(usdImport, CameraAndLights) {
     auto s = importUsd(sceneFile());
     ASSERT_EQ(s.cameras.size(), 1u);
     const auto& c = s.cameras[0];
@@ -202,7 +202,7 @@ TEST(UsdImport, CameraAndLights) {
     EXPECT_FLOAT_EQ(s.lights[2].radius, 0.25f);
 }
 
-TEST(UsdImport, GprimTessellationCounts) {
+TEST(usdImport, GprimTessellationCounts) {
     auto cube = tessellateCube(2);
     EXPECT_EQ(cube.points.size(), 24u);
     EXPECT_EQ(cube.faceVertexCounts.size(), 6u);
@@ -234,7 +234,7 @@ TEST(UsdImport, GprimTessellationCounts) {
     EXPECT_FLOAT_EQ(maxC, 1.0f);
 }
 
-TEST(UsdImport, GprimsInScene) {
+TEST(usdImport, GprimsInScene) {
     auto s = importUsd(sceneFile());
     const scene::Mesh* ball = meshNamed(s, "/World/Ball");
     ASSERT_TRUE(ball);
@@ -248,13 +248,13 @@ TEST(UsdImport, GprimsInScene) {
     EXPECT_FALSE(bounds.empty());
 }
 
-TEST(UsdImport, InvalidTopologyNamesThePrim) {
+TEST(usdImport, InvalidTopologyNamesThePrim) {
     expectTopologyError("[4]", "[0, 1, 2, 7]", "outside the 4 points");
     expectTopologyError("[4]", "[0, 1, 2]", "sum to 4");
     expectTopologyError("[2, 2]", "[0, 1, 2, 3]", "at least 3");
 }
 
-TEST(UsdImport, BinaryCrateIsRefused) {
+TEST(usdImport, BinaryCrateIsRefused) {
     auto path = writeLayer("crate.usdc", std::string("PXR-USDC") + std::string(80, '\0'));
     try {
         importUsd(path);

@@ -26,7 +26,7 @@ void expectError(const std::string& text, int line, int column, const std::strin
 }
 }  // namespace
 
-TEST(UsdParser, LayerMetadataAndFallbacks) {
+TEST(usdParser, LayerMetadataAndFallbacks) {
     auto l = parse(R"(#usda 1.0
 (
     "A doc string"
@@ -58,7 +58,7 @@ TEST(UsdParser, LayerMetadataAndFallbacks) {
     EXPECT_EQ(l->subLayerPos[0].line, 10);
 }
 
-TEST(UsdParser, PrimsPropertiesAndValues) {
+TEST(usdParser, PrimsPropertiesAndValues) {
     auto l = parse(R"(#usda 1.0
 def Xform "World" (
     kind = "group"
@@ -133,7 +133,7 @@ d"""]
     EXPECT_EQ(ts->samples[0].time, 1.0);
 }
 
-TEST(UsdParser, ArcsAndVariants) {
+TEST(usdParser, ArcsAndVariants) {
     auto l = parse(R"(#sdf 1.4.32
 def "A" (
     references = [@a.usda@</X> (offset = 1), </Local>, @b.usda@]
@@ -170,26 +170,26 @@ def "A" (
     EXPECT_TRUE(l->spec(SdfPath("/A{v=one}"))->field("kind"));
 }
 
-TEST(UsdParser, ErrorUnterminatedString) {
+TEST(usdParser, ErrorUnterminatedString) {
     expectError("#usda 1.0\ndef \"A\" {\n    string s = \"abc\n}\n", 3, 16, "unterminated string");
 }
 
-TEST(UsdParser, ErrorUnterminatedBlock) {
+TEST(usdParser, ErrorUnterminatedBlock) {
     expectError("#usda 1.0\ndef \"A\" {\n    def \"B\" {\n    }\n", 5, 1, "unterminated block");
 }
 
-TEST(UsdParser, ErrorWrongValueType) {
+TEST(usdParser, ErrorWrongValueType) {
     expectError("#usda 1.0\ndef \"A\" {\n    int count = \"three\"\n}\n", 3, 17, "wrong value type");
     expectError("#usda 1.0\ndef \"A\" {\n    float3 p = (1, 2)\n}\n", 3, 16, "wrong value type");
     expectError("#usda 1.0\ndef \"A\" {\n    point3f[] p = [1, 2]\n}\n", 3, 19, "wrong value type");
 }
 
-TEST(UsdParser, ErrorBadToken) {
+TEST(usdParser, ErrorBadToken) {
     expectError("#usda 1.0\ndef \"A\" {\n    int x = 1 $\n}\n", 3, 15, "unexpected character '$'");
     expectError("#usda 1.0\nfoo \"A\" {}\n", 2, 1, "unexpected 'foo'");
 }
 
-TEST(UsdParser, ErrorMissingHeaderAndCrate) {
+TEST(usdParser, ErrorMissingHeaderAndCrate) {
     expectError("def \"A\" {}\n", 1, 1, "#usda");
     try {
         parse(std::string("PXR-USDC") + std::string(80, '\0'));
@@ -199,7 +199,7 @@ TEST(UsdParser, ErrorMissingHeaderAndCrate) {
     }
 }
 
-TEST(UsdParser, NestingDepthIsCapped) {
+TEST(usdParser, NestingDepthIsCapped) {
     std::string deep = "#usda 1.0\ndef \"A\" {\n    int[] x = " + std::string(100000, '[');
     expectError(deep, 3, 15 + kMaxNestingDepth - 1, "nesting deeper");
     std::string prims = "#usda 1.0\n";
@@ -207,7 +207,7 @@ TEST(UsdParser, NestingDepthIsCapped) {
     EXPECT_THROW(parse(prims), InputError);
 }
 
-TEST(UsdParser, LargeArrayParsesQuickly) {
+TEST(usdParser, LargeArrayParsesQuickly) {
     std::string text = "#usda 1.0\ndef Mesh \"M\" {\n    point3f[] points = [";
     const int n = 200000;
     for (int i = 0; i < n; ++i) text += "(0.125, -1.5, 3.25e1), ";

@@ -35,7 +35,7 @@ const scene::Mesh* meshNamed(const scene::Scene& s, const std::string& name) {
 }
 }  // namespace
 
-TEST(UsdSharedAssets, EveryTextLayerImports) {
+TEST(usdSharedAssets, EveryTextLayerImports) {
     HELIOGRAPH_REQUIRE_SHARED_ASSETS(assets);
     fs::path root = assets / "usd";
     if (!fs::is_directory(root)) GTEST_SKIP() << "no shared/assets/usd";
@@ -63,7 +63,7 @@ TEST(UsdSharedAssets, EveryTextLayerImports) {
     EXPECT_EQ(failedAsExpected, static_cast<int>(expectedFailures().size()));
 }
 
-TEST(UsdSharedAssets, CrateFilesAreRefused) {
+TEST(usdSharedAssets, CrateFilesAreRefused) {
     HELIOGRAPH_REQUIRE_SHARED_ASSETS(assets);
     fs::path file = assets / "usd" / "tinyusdz" / "texturedcube.usdc";
     if (!fs::exists(file)) GTEST_SKIP() << "no tinyusdz crate sample";
@@ -77,7 +77,7 @@ TEST(UsdSharedAssets, CrateFilesAreRefused) {
 
 // usd-wg SubdivisionSurfaces: the `creases` variant set lives inside the `quad_creases` variant of
 // `geo`, in a layer reached through reference → payload → reference → internal reference.
-TEST(UsdSharedAssets, SpinningPyramidsCreaseVariants) {
+TEST(usdSharedAssets, SpinningPyramidsCreaseVariants) {
     HELIOGRAPH_REQUIRE_SHARED_ASSETS(assets);
     fs::path file = assets / "usd" / "usd-wg" / "full_assets" / "SubdivisionSurfaces" / "Creases_SpinningPyramids.usda";
     if (!fs::exists(file)) GTEST_SKIP() << "no SubdivisionSurfaces asset";
@@ -123,7 +123,7 @@ TEST(UsdSharedAssets, SpinningPyramidsCreaseVariants) {
     EXPECT_EQ(holes.meshes[0].subdivision.holeIndices, (std::vector<int>{0, 1, 2, 3}));
 }
 
-TEST(UsdSharedAssets, OpenUsdSubdivTags) {
+TEST(usdSharedAssets, OpenUsdSubdivTags) {
     HELIOGRAPH_REQUIRE_SHARED_ASSETS(assets);
     fs::path file = assets / "usd" / "openusd" / "testUsdImagingGLBasicDrawing" / "subdivTags.usda";
     if (!fs::exists(file)) GTEST_SKIP() << "no subdivTags.usda";

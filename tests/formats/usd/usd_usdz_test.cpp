@@ -92,7 +92,7 @@ def Xform "Part"
 )";
 }  // namespace
 
-TEST(UsdUsdz, ReadsAlignedStoredMembers) {
+TEST(usdUsdz, ReadsAlignedStoredMembers) {
     std::string zip = storedZip({{"root.usda", "hello"}, {"textures/a.png", std::string(100, 'x')}});
     auto pkg = UsdzPackage::fromBytes(zip, "mem.usdz");
     ASSERT_EQ(pkg->members().size(), 2u);
@@ -104,7 +104,7 @@ TEST(UsdUsdz, ReadsAlignedStoredMembers) {
     EXPECT_THROW(UsdzPackage::fromBytes("not a zip at all, no records", "bad.usdz"), InputError);
 }
 
-TEST(UsdUsdz, ImportsRootLayerWithReferencesAndTextures) {
+TEST(usdUsdz, ImportsRootLayerWithReferencesAndTextures) {
     auto path = test::scratchDir() / "asset.usdz";
     std::string png = "\x89PNG\r\n\x1a\n-fake-";
     std::ofstream(path, std::ios::binary) << storedZip(
@@ -119,7 +119,7 @@ TEST(UsdUsdz, ImportsRootLayerWithReferencesAndTextures) {
     EXPECT_EQ(s.meshes[1].name, "/Root/Sub/Box");
 }
 
-TEST(UsdUsdz, CrateRootIsRefused) {
+TEST(usdUsdz, CrateRootIsRefused) {
     auto path = test::scratchDir() / "crate.usdz";
     std::ofstream(path, std::ios::binary) << storedZip({{"root.usdc", std::string("PXR-USDC") + std::string(80, '\0')}});
     try {

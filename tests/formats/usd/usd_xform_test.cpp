@@ -32,7 +32,7 @@ glm::dmat4 op(const std::string& name, const Value& v) {
 const double c30 = std::cos(M_PI / 6), s30 = std::sin(M_PI / 6);
 }  // namespace
 
-TEST(UsdXform, SingleOpsMatchClosedForms) {
+TEST(usdXform, SingleOpsMatchClosedForms) {
     glm::dmat4 t = op("xformOp:translate", tuple({1, 2, 3}));
     EXPECT_EQ(t[3], glm::dvec4(1, 2, 3, 1));
     glm::dmat4 s = op("xformOp:scale", tuple({2, 3, 4}));
@@ -47,7 +47,7 @@ TEST(UsdXform, SingleOpsMatchClosedForms) {
     EXPECT_NEAR(x.z, -1.0, 1e-12);
 }
 
-TEST(UsdXform, EulerOrdersComposeFirstAxisFirst) {
+TEST(usdXform, EulerOrdersComposeFirstAxisFirst) {
     auto R = [](int axis, double deg) {
         glm::dvec3 a(0.0);
         a[axis] = 1;
@@ -62,19 +62,19 @@ TEST(UsdXform, EulerOrdersComposeFirstAxisFirst) {
     }
 }
 
-TEST(UsdXform, OrientQuaternionIsRealFirst) {
+TEST(usdXform, OrientQuaternionIsRealFirst) {
     double h = std::sqrt(0.5);
     glm::dmat4 q = op("xformOp:orient", tuple({h, 0, 0, h}));  // 90° about Z
     expectNear(q, op("xformOp:rotateZ", Value(90.0)), 1e-12);
 }
 
-TEST(UsdXform, TransformMatrixHasTranslationInFourthRow) {
+TEST(usdXform, TransformMatrixHasTranslationInFourthRow) {
     glm::dmat4 m = op("xformOp:transform", tuple({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 5, 6, 7, 1}));
     EXPECT_EQ(m * glm::dvec4(0, 0, 0, 1), glm::dvec4(5, 6, 7, 1));
     EXPECT_EQ(op("xformOp:translate:pivot", tuple({1, 1, 1}))[3], glm::dvec4(1, 1, 1, 1));
 }
 
-TEST(UsdXform, OrderInvertAndReset) {
+TEST(usdXform, OrderInvertAndReset) {
     auto dir = test::scratchDir();
     std::ofstream(dir / "x.usda") << R"(#usda 1.0
 def Xform "P"
