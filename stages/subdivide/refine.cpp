@@ -37,6 +37,21 @@ struct Vec3 {
     }
 };
 
+// Limit() writes positions straight into the output's glm vectors through this.
+struct GlmPoints {
+    glm::vec3* p;
+    struct Ref {
+        glm::vec3* q;
+        void Clear() const { *q = glm::vec3(0.0f); }
+        void AddWithWeight(const Vec3& s, float w) const {
+            q->x += w * s.x;
+            q->y += w * s.y;
+            q->z += w * s.z;
+        }
+    };
+    Ref operator[](int i) const { return {p + i}; }
+};
+
 // A row of `n` floats inside a flat buffer; rows of several primvars travel together.
 struct RowRef {
     float* p;
@@ -416,7 +431,9 @@ scene::TriangleMesh refineCage(const Cage& cage, int level, const RefineOptions&
 
     // Refine points and primvars level by level in buffers that hold every level.
     Far::PrimvarRefiner primvars(*refiner);
-    std::vector<Vec3> pts(refiner->GetNumVerticesTotal());
+    // Left uninitialised: Interpolate writes every child vertex, and these buffers are large
+    // enough that zero-filling them first costs as much as refining into them.
+    std::unique_ptr<Vec3[]> pts(new Vec3[refiner->GetNumVerticesTotal()]);
     for (int p = 0; p < cage.numPoints; ++p) pts[p] = {m.points[p].x, m.points[p].y, m.points[p].z};
     std::vector<float> vtx(static_cast<std::size_t>(refiner->GetNumVerticesTotal()) * vtxRows.width);
     std::vector<float> var(static_cast<std::size_t>(refiner->GetNumVerticesTotal()) * varRows.width);
@@ -428,7 +445,7 @@ scene::TriangleMesh refineCage(const Cage& cage, int level, const RefineOptions&
     for (int l = 1; l <= L; ++l) {
         const std::size_t nPrev = refiner->GetLevel(l - 1).GetNumVertices();
         const std::size_t fPrev = fvar.width ? refiner->GetLevel(l - 1).GetNumFVarValues(0) : 0;
-        Vec3* src = pts.data() + vOff;
+        Vec3* src = pts.get() + vOff;
         Vec3* dst = src + nPrev;
         primvars.Interpolate(l, src, dst);
         if (vtxRows.width) {
@@ -452,12 +469,12 @@ scene::TriangleMesh refineCage(const Cage& cage, int level, const RefineOptions&
     std::vector<glm::vec3> pos(nv), nrm(nv);
     std::vector<char> degenerate(nv, 0);
     if (smooth) {
-        std::vector<Vec3> limitPos(nv), du(nv), dv(nv);
-        primvars.Limit(pts.data() + vOff, limitPos, du, dv);
+        std::unique_ptr<Vec3[]> du(new Vec3[nv]), dv(new Vec3[nv]);
         const bool useLimit = options.limitPositions;
+        GlmPoints limitPos{pos.data()};
+        primvars.Limit(pts.get() + vOff, limitPos, du, dv);
         tbb::parallel_for(0, nv, [&](int v) {
-            const Vec3& p = useLimit ? limitPos[v] : pts[vOff + v];
-            pos[v] = glm::vec3(p.x, p.y, p.z);
+            if (!useLimit) pos[v] = glm::vec3(pts[vOff + v].x, pts[vOff + v].y, pts[vOff + v].z);
             const glm::vec3 a(du[v].x, du[v].y, du[v].z), b(dv[v].x, dv[v].y, dv[v].z);
             const glm::vec3 n = glm::cross(a, b);
             const float len2 = glm::dot(n, n);
@@ -526,8 +543,14 @@ scene::TriangleMesh refineCage(const Cage& cage, int level, const RefineOptions&
         }
     }
     const std::size_t nOut = fvar.width ? vertexOf.size() : static_cast<std::size_t>(nv);
-    out.positions.resize(nOut);
-    out.normals.resize(nOut);
+    const bool identity = fvar.width == 0;  // output vertex o is refined vertex o
+    if (identity) {
+        out.positions.swap(pos);
+        out.normals.swap(nrm);
+    } else {
+        out.positions.resize(nOut);
+        out.normals.resize(nOut);
+    }
     bool hasUv = false, hasColor = false;
     for (const Attribute& a : attrs) {
         hasUv |= a.slot == Slot::Uv;
@@ -537,9 +560,11 @@ scene::TriangleMesh refineCage(const Cage& cage, int level, const RefineOptions&
     if (hasColor) out.colors.assign(nOut, glm::vec4(1.0f));
     const std::size_t vtxBase = vOff * vtxRows.width, varBase = vOff * varRows.width, fvBase = fOff * fvar.width;
     tbb::parallel_for(std::size_t(0), nOut, [&](std::size_t o) {
-        const int v = fvar.width ? vertexOf[o] : static_cast<int>(o);
-        out.positions[o] = pos[v];
-        out.normals[o] = nrm[v];
+        const int v = identity ? static_cast<int>(o) : vertexOf[o];
+        if (!identity) {
+            out.positions[o] = pos[v];
+            out.normals[o] = nrm[v];
+        }
         for (const Attribute& a : attrs)
             if (a.interpolation == scene::Interpolation::Constant) store(out, o, a.slot, a.row(a.valueIndex(0)));
         for (std::size_t i = 0; i < vtxRows.attrs.size(); ++i)
