@@ -10,6 +10,7 @@ add_library(heliograph_usd STATIC
   attributes.cpp
   shading.cpp
   import.cpp
+  inspect.cpp
 )
 target_include_directories(heliograph_usd PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(heliograph_usd PUBLIC heliograph_scene heliograph_core glm::glm fmt::fmt nlohmann_json::nlohmann_json)

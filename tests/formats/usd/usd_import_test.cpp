@@ -265,3 +265,51 @@ TEST(usdImport, BinaryCrateIsRefused) {
     auto usd = writeLayer("crate.usd", std::string("PXR-USDC") + std::string(80, '\0'));
     EXPECT_THROW(importUsd(usd), InputError);
 }
+
+#include "formats/usd/inspect.h"
+
+#include <sstream>
+
+TEST(usdInspect, JsonListsPrimsMaterialsLightsAndBounds) {
+    auto stage = Stage::open(sceneFile().string());
+    nlohmann::json d = describeStage(*stage);
+    EXPECT_EQ(d["upAxis"], "Z");
+    EXPECT_EQ(d["metersPerUnit"], 1.0);
+    bool sawQuad = false, sawHidden = false;
+    for (auto& p : d["prims"]) {
+        ASSERT_TRUE(p["path"].is_string());
+        if (p["path"] == "/World/Quad") {
+            sawQuad = true;
+            EXPECT_EQ(p["type"], "Mesh");
+            EXPECT_EQ(p["mesh"]["faces"], 2);
+            EXPECT_EQ(p["mesh"]["vertices"], 6);
+            EXPECT_EQ(p["mesh"]["scheme"], "loop");
+            EXPECT_EQ(p["mesh"]["creases"], 1);
+            EXPECT_EQ(p["material"], "/World/Looks/Plastic");
+        }
+        if (p["path"] == "/World/Hidden") {
+            sawHidden = true;
+            EXPECT_EQ(p["visibility"], "invisible");
+            EXPECT_FALSE(p["drawn"].get<bool>());
+        }
+    }
+    EXPECT_TRUE(sawQuad && sawHidden);
+    bool plasticBound = false;
+    for (auto& m : d["materials"])
+        if (m["path"] == "/World/Looks/Plastic")
+            for (auto& b : m["boundPrims"]) plasticBound |= b == "/World/Quad";
+    EXPECT_TRUE(plasticBound);
+    ASSERT_EQ(d["lights"].size(), 3u);
+    EXPECT_EQ(d["lights"][0]["type"], "DomeLight");
+    EXPECT_NE(d["lights"][0]["textureFile"].get<std::string>().find("sky.exr"), std::string::npos);
+    EXPECT_EQ(d["cameras"].size(), 1u);
+    EXPECT_FALSE(d["worldBounds"].is_null());
+
+    std::ostringstream text;
+    printInspect(sceneFile(), {}, false, text);
+    EXPECT_NE(text.str().find("def Mesh Quad"), std::string::npos) << text.str();
+    EXPECT_NE(text.str().find("DomeLight /World/Sky"), std::string::npos);
+    std::ostringstream js;
+    printInspect(sceneFile(), {}, true, js);
+    EXPECT_EQ(nlohmann::json::parse(js.str())["upAxis"], "Z");
+}
