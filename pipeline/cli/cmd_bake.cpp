@@ -84,7 +84,10 @@ Command registerBake(CLI::App& app) {
         take(lsamp, s.lutSamples, a->s.lutSamples);
         take(inten, s.intensity, a->s.intensity);
         take(rot, s.rotateDegrees, a->s.rotateDegrees);
-        if (!a->lutMethod.empty()) s.lutMethod = parseLutMethod(a->lutMethod);
+        if (!a->lutMethod.empty()) {
+            s.lutMethod = parseLutMethod(a->lutMethod);
+            if (!lsamp->count()) s.lutSamples = bake::BakeSettings::defaultLutSamples(s.lutMethod);
+        }
         if (s.cubeSize && (s.cubeSize & (s.cubeSize - 1)))
             throw InputError("--cube-size", fmt::format("{} is not a power of two", s.cubeSize));
         if (s.irradianceSize == 0 || s.irradianceSamples == 0 || s.prefilterSamples == 0 || s.lutSize == 0 ||

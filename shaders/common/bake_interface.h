@@ -30,6 +30,13 @@ struct ConvolvePush {
     uint mirror;         // 1: roughness 0, copy the radiance in direction N (lod 0), ignore samples
 };
 
+struct ConvolveExactPush {
+    uint faceSize;  // output face size
+    uint srcSize;   // face size of the source mip summed over
+    uint ggx;       // 0: cosine kernel (irradiance), 1: GGX D x cosine (prefilter)
+    float alpha;    // GGX alpha = roughness^2
+};
+
 struct BrdfLutPush {
     uint size;         // LUT is size x size: x = NdotV, y = roughness, at texel centres
     uint sampleCount;  // Hammersley points per texel (sampled method)

@@ -8,9 +8,11 @@
 // (a-1)(a+1) instead of a*a-1 keeps precision near alpha = 1 (Filament's note).
 vec3 importanceSampleGgx(vec2 xi, float alpha) {
     float phi = TWO_PI * xi.x;
-    float cosTheta2 = (1.0 - xi.y) / (1.0 + (alpha - 1.0) * ((alpha + 1.0) * xi.y));
-    float cosTheta = sqrt(cosTheta2);
-    float sinTheta = sqrt(max(0.0, 1.0 - cosTheta2));
+    float denom = 1.0 + (alpha - 1.0) * ((alpha + 1.0) * xi.y);
+    float cosTheta = sqrt((1.0 - xi.y) / denom);
+    // sin^2 = alpha^2 xi / denom directly: 1 - cos^2 cancels catastrophically for tiny alpha
+    // and tilts H by ~sqrt(ulp) = 3e-4 rad, which is larger than a grazing NdotV.
+    float sinTheta = sqrt(alpha * alpha * xi.y / denom);
     return vec3(sinTheta * cos(phi), sinTheta * sin(phi), cosTheta);
 }
 

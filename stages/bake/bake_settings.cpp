@@ -10,6 +10,8 @@ namespace heliograph::bake {
 BakeSettings BakeSettings::seed() {
     BakeSettings s;
     s.filteredImportanceSampling = false;
+    s.irradianceMethod = IrradianceMethod::Sampled;
+    s.prefilterMethod = PrefilterMethod::Sampled;
     s.rotatePerTexel = false;
     s.lutMethod = LutMethod::Sampled;
     s.lutSamples = 1024;
@@ -17,6 +19,20 @@ BakeSettings BakeSettings::seed() {
     s.irradianceSamples = 2048;
     s.preset = "seed";
     return s;
+}
+
+std::uint32_t exactSourceSize(double roughness, std::uint32_t maxSize, std::uint32_t envSize) {
+    double alpha = roughness * roughness;
+    // Angular width of the GGX lobe in l (about twice the half-vector spread atan(alpha)), and
+    // the face size whose texels (pi/2 / q across) put four of them across it.
+    double width = 2.0 * std::atan(alpha);
+    if (width <= 0) return 0;
+    double q = 4.0 * (3.14159265358979 / 2.0) / width;
+    // At least 32: a bright source straddling the horizon (the kink of max(0, n.l)) needs fine
+    // texels even under a wide lobe (16^2 left 34% peak error on the studio HDR, 32^2 4%).
+    std::uint32_t size = std::max(32u, std::bit_ceil(static_cast<std::uint32_t>(std::ceil(q))));
+    if (size > maxSize || size > envSize) return 0;
+    return size;
 }
 
 BakePlan planBake(const BakeSettings& s, std::uint32_t sourceWidth, std::uint32_t sourceHeight) {

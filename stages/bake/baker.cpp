@@ -37,7 +37,7 @@ std::unique_ptr<gpu::Buffer> tableBuffer(const std::shared_ptr<const gpu::Device
 }  // namespace
 
 struct Baker::Pipelines {
-    gpu::ComputePipeline equirect, downsample, convolve, brdf, sky;
+    gpu::ComputePipeline equirect, downsample, convolve, convolveExact, brdf, sky;
     VkSampler equirectSampler, cubeSampler, nearestSampler;
     gpu::GpuTimer timer;
     const gpu::Device& device;
@@ -52,6 +52,10 @@ struct Baker::Pipelines {
                    {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
                     VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
                    sizeof(ConvolvePush)),
+          convolveExact(d, "bake/convolve_exact.comp",
+                        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
+                         VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+                        sizeof(ConvolveExactPush)),
           brdf(d, "bake/brdf_lut.comp", {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
                sizeof(BrdfLutPush)),
           sky(d, "bake/sky.comp", {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}, sizeof(SkyPush)),
@@ -139,6 +143,7 @@ BakeResult Baker::bakeTexture(std::shared_ptr<const gpu::Texture> equirect, cons
     p_->equirect.resetSets();
     p_->downsample.resetSets();
     p_->convolve.resetSets();
+    p_->convolveExact.resetSets();
     const std::uint32_t size = plan.cubeSize;
 
     // Pass 1: equirect -> cube mip 0.
@@ -175,7 +180,13 @@ BakeResult Baker::bakeTexture(std::shared_ptr<const gpu::Texture> equirect, cons
 
     // Pass 2: irradiance.
     auto irradiance = pool_->allocCubemap(settings.irradianceSize, kWorkFormat, 1, kCubeUsage);
-    {
+    if (settings.irradianceMethod == IrradianceMethod::Exact) {
+        std::uint32_t q = std::min(settings.irradianceSourceSize, size);
+        result.passes.push_back(
+            runExact("irradiance", *env, q, *irradiance, 0, false, 0.0f, [&](VkCommandBuffer cmd) {
+                gpu::imageBarrier(cmd, *irradiance, VK_IMAGE_LAYOUT_UNDEFINED, kGeneral);
+            }));
+    } else {
         SampleTable table = irradianceSamples(settings.irradianceSamples, size, plan.envMips, fis);
         auto buf = tableBuffer(device_, table.data);
         VkDescriptorSet set = p_->convolve.makeSet({DescriptorWrite::sampled(env->view(), p_->cubeSampler, kGeneral),
@@ -202,6 +213,14 @@ BakeResult Baker::bakeTexture(std::shared_ptr<const gpu::Texture> equirect, cons
     }));
     for (std::uint32_t m = 1; m < plan.prefilteredMips; ++m) {
         double roughness = mipRoughness(m, plan.prefilteredMips);
+        std::uint32_t q = settings.prefilterMethod == PrefilterMethod::Hybrid
+                              ? exactSourceSize(roughness, settings.maxExactSourceSize, size)
+                              : 0u;
+        if (q) {
+            result.passes.push_back(runExact(fmt::format("prefilter_mip{}", m), *env, q, *prefiltered, m, true,
+                                             float(roughness * roughness), nullptr));
+            continue;
+        }
         SampleTable table = ggxSamples(settings.prefilterSamples, roughness, size, plan.envMips, fis);
         auto buf = tableBuffer(device_, table.data);
         VkDescriptorSet set = p_->convolve.makeSet({DescriptorWrite::sampled(env->view(), p_->cubeSampler, kGeneral),
@@ -228,6 +247,24 @@ BakeResult Baker::bakeTexture(std::shared_ptr<const gpu::Texture> equirect, cons
     out->intensity = 1.0f;  // --intensity is baked into the radiance; LightProbe rescales at runtime
     result.environment = std::move(out);
     return result;
+}
+
+PassTiming Baker::runExact(const std::string& name, const gpu::Texture& env, std::uint32_t srcSize,
+                           const gpu::Texture& dst, std::uint32_t dstMip, bool ggx, float alpha,
+                           const std::function<void(VkCommandBuffer)>& before) {
+    // The source mip whose faces are srcSize texels wide.
+    std::uint32_t srcMip = 0;
+    while ((env.desc().width >> srcMip) > srcSize) ++srcMip;
+    auto buf = tableBuffer(device_, cubeTexelTable(srcSize));
+    VkDescriptorSet set = p_->convolveExact.makeSet({DescriptorWrite::sampled(env.storageView(srcMip), p_->nearestSampler, kGeneral),
+                                                     DescriptorWrite::storageImage(dst.storageView(dstMip)),
+                                                     DescriptorWrite::storageBuffer(buf->handle())});
+    ConvolveExactPush push{std::max(1u, dst.desc().width >> dstMip), srcSize, ggx ? 1u : 0u, alpha};
+    return runPass(name, [&](VkCommandBuffer cmd) {
+        if (before) before(cmd);
+        p_->convolveExact.bind(cmd, set, &push, sizeof push);
+        p_->convolveExact.dispatch2D(cmd, push.faceSize, push.faceSize, 6);
+    });
 }
 
 std::shared_ptr<const gpu::Texture> Baker::generateSky(const SkyParams& sky, std::uint32_t height, PassTiming* timing) {

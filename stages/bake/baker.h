@@ -76,6 +76,9 @@ public:
 private:
     struct Pipelines;
     PassTiming runPass(const std::string& name, const std::function<void(VkCommandBuffer)>& record);
+    // One exact-summation pass (convolve_exact.comp) from env's srcSize mip into dst's dstMip.
+    PassTiming runExact(const std::string& name, const gpu::Texture& env, std::uint32_t srcSize, const gpu::Texture& dst,
+                        std::uint32_t dstMip, bool ggx, float alpha, const std::function<void(VkCommandBuffer)>& before);
 
     std::shared_ptr<const gpu::Device> device_;
     std::shared_ptr<gpu::TexturePool> pool_;

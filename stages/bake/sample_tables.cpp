@@ -1,5 +1,7 @@
 #include "stages/bake/sample_tables.h"
 
+#include "stages/bake/cube_math.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -57,8 +59,9 @@ SampleTable ggxSamples(std::uint32_t n, double roughness, std::uint32_t envSize,
         hammersley(i, n, u, v);
         double phi = 2.0 * kPi * u;
         // (a-1)(a+1) rather than a*a-1: better accuracy as alpha -> 1.
-        double cos2 = (1.0 - v) / (1.0 + (alpha - 1.0) * ((alpha + 1.0) * v));
-        double cosH = std::sqrt(cos2), sinH = std::sqrt(std::max(0.0, 1.0 - cos2));
+        double denom = 1.0 + (alpha - 1.0) * ((alpha + 1.0) * v);
+        // sin^2 from its own closed form: 1 - cos^2 cancels for small alpha.
+        double cosH = std::sqrt((1.0 - v) / denom), sinH = std::sqrt(alpha * alpha * v / denom);
         // L = 2 (N.H) H - N in the frame where N = z.
         double hx = sinH * std::cos(phi), hy = sinH * std::sin(phi), hz = cosH;
         double lx = 2.0 * hz * hx, ly = 2.0 * hz * hy, lz = 2.0 * hz * hz - 1.0;
@@ -79,6 +82,18 @@ SampleTable ggxSamples(std::uint32_t n, double roughness, std::uint32_t envSize,
 }  // namespace heliograph::bake
 
 namespace heliograph::bake {
+
+std::vector<float> cubeTexelTable(std::uint32_t size) {
+    std::vector<float> out;
+    out.reserve(std::size_t(6) * size * size * 4);
+    for (std::uint32_t face = 0; face < 6; ++face)
+        for (std::uint32_t y = 0; y < size; ++y)
+            for (std::uint32_t x = 0; x < size; ++x) {
+                glm::dvec3 d = cubeDirection(face, (x + 0.5) / size, (y + 0.5) / size);
+                out.insert(out.end(), {float(d.x), float(d.y), float(d.z), float(cubeTexelSolidAngle(x, y, size))});
+            }
+    return out;
+}
 
 std::vector<std::pair<double, double>> gaussLegendre(std::uint32_t n) {
     std::vector<std::pair<double, double>> out(n);

@@ -33,6 +33,10 @@ SampleTable ggxSamples(std::uint32_t n, double roughness, std::uint32_t envSize,
 }  // namespace heliograph::bake
 
 namespace heliograph::bake {
+// Every texel of a size^2 cube: (direction xyz, exact solid angle) in layer-major, row-major
+// order, for shaders/bake/convolve_exact.comp.
+std::vector<float> cubeTexelTable(std::uint32_t size);
+
 // Gauss-Legendre nodes and weights on [0, 1] (n points; exact for polynomials of degree 2n - 1).
 std::vector<std::pair<double, double>> gaussLegendre(std::uint32_t n);
 }  // namespace heliograph::bake

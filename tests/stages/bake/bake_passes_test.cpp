@@ -20,7 +20,7 @@ BakeSettings smallSettings() {
     s.irradianceSamples = 512;
     s.prefilterSamples = 256;
     s.lutSize = 32;
-    s.lutSamples = 64;
+    s.lutSamples = 16;
     return s;
 }
 

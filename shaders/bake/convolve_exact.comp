@@ -1,0 +1,57 @@
+// Irradiance and wide-lobe GGX prefiltering by exact summation over every texel of a low cube
+// mip (the mip chain preserves radiant power, so nothing bright is ever missed, unlike sampling):
+//   out(n) = sum_t L_t K(n, w_t) Omega_t / sum_t K(n, w_t) Omega_t
+// with K = max(0, n.w) (irradiance, stored as E / pi) or K = D_ggx(n.h) max(0, n.w) (prefilter,
+// v = n). Source texel directions and exact solid angles come from a table (sample_tables.cpp).
+// Normalising by the summed kernel makes a constant environment exact at any source size.
+#version 460
+#extension GL_GOOGLE_include_directive : require
+#include "bake_interface.h"
+#include "brdf.glsl"
+#include "cube.glsl"
+
+layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
+layout(binding = 0) uniform sampler2DArray src;  // one mip of the environment, all six faces
+layout(binding = 1, rgba32f) uniform writeonly image2DArray dst;
+layout(std430, binding = 2) readonly buffer Texels { vec4 texels[]; };  // (direction, solid angle)
+layout(push_constant) uniform Push { ConvolveExactPush p; };
+
+shared vec4 tileDir[64];
+shared vec3 tileRadiance[64];
+
+void main() {
+    uvec3 id = gl_GlobalInvocationID;
+    bool inside = id.x < p.faceSize && id.y < p.faceSize;
+    vec3 n = cubeDirection(id.z, (vec2(min(id.xy, uvec2(p.faceSize - 1u))) + 0.5) / float(p.faceSize));
+    uint q = p.srcSize;
+    uint total = 6u * q * q;
+    vec3 sum = vec3(0.0);
+    float wsum = 0.0;
+    // The workgroup walks the source texels in tiles of 64 held in shared memory: each texel is
+    // fetched once per workgroup instead of once per invocation.
+    for (uint base = 0u; base < total; base += 64u) {
+        uint t = base + gl_LocalInvocationIndex;
+        if (t < total) {
+            tileDir[gl_LocalInvocationIndex] = texels[t];
+            tileRadiance[gl_LocalInvocationIndex] = texelFetch(src, ivec3(int(t % q), int((t / q) % q), int(t / (q * q))), 0).rgb;
+        }
+        barrier();
+        uint count = min(64u, total - base);
+        for (uint i = 0u; i < count; ++i) {
+            vec4 d = tileDir[i];
+            float c = dot(n, d.xyz);
+            if (c <= 0.0) continue;
+            float k = c * d.w;
+            if (p.ggx != 0u) {
+                // h = (n + l) / |n + l| gives (n.h)^2 = (1 + n.l) / 2: no normalisation needed.
+                float a2 = p.alpha * p.alpha;
+                float t = 0.5 * (1.0 + c) * (a2 - 1.0) + 1.0;
+                k *= a2 / (t * t);  // D without its constant 1/pi, which the normalisation removes
+            }
+            sum += k * tileRadiance[i];
+            wsum += k;
+        }
+        barrier();
+    }
+    if (inside) imageStore(dst, ivec3(id), vec4(sum / max(wsum, 1e-30), 1.0));
+}

@@ -1,0 +1,84 @@
+// Irradiance and two prefiltered mips of real HDRs against brute-force fp64 integration over
+// every source pixel (tests/stages/bake/reference.h), at a few hundred texels each. Prints mean
+// and max relative error; skipped when ../shared/assets is absent.
+#include "formats/image/latlong_loader.h"
+#include "stages/bake/cube_math.h"
+#include "tests/stages/bake/reference.h"
+#include "tests/support/gpu_fixture.h"
+#include "tests/support/test_paths.h"
+
+#include <cstdio>
+#include <random>
+
+namespace heliograph::test {
+namespace {
+
+struct ErrorStats {
+    double mean = 0, max = 0;
+};
+
+// `count` texels of `mip` spread over all faces (deterministic), compared with `reference(n)`.
+template <typename Ref>
+ErrorStats compare(const bake::HostTexture& cube, std::uint32_t mip, std::uint32_t count, Ref reference) {
+    std::mt19937 rng(1234);
+    const std::uint32_t size = cube.mipSize(mip);
+    ErrorStats e;
+    for (std::uint32_t i = 0; i < count; ++i) {
+        std::uint32_t face = i % 6, x = rng() % size, y = rng() % size;
+        glm::dvec3 n = bake::cubeDirection(face, (x + 0.5) / size, (y + 0.5) / size);
+        const float* p = cube.texel(mip, face, x, y);
+        glm::dvec3 want = reference(n);
+        // Relative to the texel's luminance-ish magnitude: channels near zero would otherwise dominate.
+        double scale = std::max({want.r, want.g, want.b, 1e-6});
+        double err = std::max({std::abs(p[0] - want.r), std::abs(p[1] - want.g), std::abs(p[2] - want.b)}) / scale;
+        e.mean += err / count;
+        e.max = std::max(e.max, err);
+    }
+    return e;
+}
+
+class RealHdrAccuracy : public GpuTest, public ::testing::WithParamInterface<const char*> {};
+
+TEST_P(RealHdrAccuracy, IrradianceAndPrefilteredMipsMatchBruteForceIntegration) {
+    HELIOGRAPH_REQUIRE_SHARED_ASSETS(assets);
+    auto path = assets / "hdri" / GetParam();
+    if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is absent";
+    image::LatLongImage img = image::loadLatLong(path);
+    LatLong src{std::uint32_t(img.image.width), std::uint32_t(img.image.height), img.image.pixels};
+    SourceIntegrator ref(src);
+
+    bake::BakeSettings s;  // the defaults a user gets: 256^2 cube, 1024 GGX, 2048 irradiance samples
+    s.lutSize = 16;
+    s.lutSamples = 8;
+    auto lut = baker().bakeBrdfLut(s, nullptr);
+    auto r = baker().bakeLatLong(src.rgba.data(), src.width, src.height, s, lut, path.string());
+    bake::HostTexture irr = baker().readback(*r.environment->irradiance);
+    bake::HostTexture pre = baker().readback(*r.environment->prefiltered);
+    const std::uint32_t mips = r.environment->prefiltered_mip_count;
+
+    ErrorStats ei = compare(irr, 0, 200, [&](const glm::dvec3& n) { return ref.irradiance(n); });
+    std::printf("%s irradiance:           mean %.4f  max %.4f\n", GetParam(), ei.mean, ei.max);
+    EXPECT_LT(ei.mean, 0.01);
+    EXPECT_LT(ei.max, 0.05);
+    // Mips 2 and 4 (roughness 0.5 and 1) are asserted. Mip 1 (roughness 0.25) is still importance
+    // sampled, and its error on HDRs with small bright sources is printed for the record, not
+    // bounded: 1024 samples leave it noisy (see README, "Accuracy").
+    for (std::uint32_t mip : {1u, 2u, mips - 1}) {
+        double roughness = bake::mipRoughness(mip, mips);
+        ErrorStats ep = compare(pre, mip, 120, [&](const glm::dvec3& n) { return ref.prefiltered(n, roughness); });
+        std::printf("%s prefiltered mip %u (r %.2f): mean %.4f  max %.4f\n", GetParam(), mip, roughness, ep.mean, ep.max);
+        if (mip == 1) continue;
+        EXPECT_LT(ep.mean, 0.01);
+        EXPECT_LT(ep.max, 0.10);
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(SharedHdris, RealHdrAccuracy,
+                         ::testing::Values("studio_small_03_1k.hdr", "potsdamer_platz_1k.hdr"),
+                         [](const auto& info) {
+                             std::string n = info.param;
+                             return n.substr(0, n.find('_'));
+                         });
+
+}  // namespace
+}  // namespace heliograph::test
