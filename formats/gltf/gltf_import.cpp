@@ -77,6 +77,38 @@ std::string firstLines(const std::string& s) {
     return out;
 }
 
+std::vector<unsigned char> readFile(const Context& ctx) {
+    std::ifstream in(ctx.file, std::ios::binary | std::ios::ate);
+    if (!in) fail(ctx, "cannot open the file");
+    const std::streamoff size = in.tellg();
+    if (size < 0 || static_cast<std::uint64_t>(size) > 0xFFFFFFFFull) fail(ctx, "glb files are limited to 4 GiB");
+    std::vector<unsigned char> bytes(static_cast<std::size_t>(size));
+    in.seekg(0);
+    if (size > 0 && !in.read(reinterpret_cast<char*>(bytes.data()), size)) fail(ctx, "cannot read the file");
+    return bytes;
+}
+
+// The glb container, checked before tinygltf sees it: tinygltf 2.7 compares the BIN chunk's
+// length with the file without its 8-byte chunk header, so a crafted length reads past the end.
+void checkGlbContainer(const Context& ctx, const std::vector<unsigned char>& b) {
+    auto u32 = [&](std::size_t at) {
+        return std::uint32_t(b[at]) | std::uint32_t(b[at + 1]) << 8 | std::uint32_t(b[at + 2]) << 16 | std::uint32_t(b[at + 3]) << 24;
+    };
+    if (b.size() < 20) fail(ctx, "glb is truncated (" + std::to_string(b.size()) + " bytes)");
+    if (std::memcmp(b.data(), "glTF", 4) != 0) fail(ctx, "not a glb file (bad magic)");
+    if (u32(4) != 2) fail(ctx, "glb version " + std::to_string(u32(4)) + " is not 2");
+    const std::uint64_t length = u32(8);
+    if (length > b.size()) fail(ctx, "glb header says " + std::to_string(length) + " bytes, the file has " + std::to_string(b.size()));
+    std::uint64_t at = 12;
+    for (int chunk = 0; at < length; ++chunk) {
+        if (at + 8 > length) fail(ctx, "glb chunk " + std::to_string(chunk) + " header is truncated");
+        const std::uint64_t chunkLength = u32(static_cast<std::size_t>(at));
+        if (at + 8 + chunkLength > length)
+            fail(ctx, "glb chunk " + std::to_string(chunk) + " length " + std::to_string(chunkLength) + " runs past the file");
+        at += 8 + chunkLength;
+    }
+}
+
 void load(Context& ctx, tinygltf::Model& model) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(ctx.file, ec)) fail(ctx, "no such file");
@@ -86,8 +118,17 @@ void load(Context& ctx, tinygltf::Model& model) {
     std::string err, warnText;
     bool ok = false;
     try {
-        ok = isBinary(ctx.file) ? loader.LoadBinaryFromFile(&model, &err, &warnText, ctx.file.string())
-                                : loader.LoadASCIIFromFile(&model, &err, &warnText, ctx.file.string());
+        if (isBinary(ctx.file)) {
+            const std::vector<unsigned char> bytes = readFile(ctx);
+            checkGlbContainer(ctx, bytes);
+            std::string base = ctx.file.parent_path().string();
+            if (base.empty()) base = ".";
+            ok = loader.LoadBinaryFromMemory(&model, &err, &warnText, bytes.data(), static_cast<unsigned int>(bytes.size()), base);
+        } else {
+            ok = loader.LoadASCIIFromFile(&model, &err, &warnText, ctx.file.string());
+        }
+    } catch (const InputError&) {
+        throw;
     } catch (const std::exception& e) {
         fail(ctx, std::string("not a readable glTF file: ") + e.what());
     }

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <random>
 
 namespace heliograph::gltf {
 namespace {
@@ -404,6 +405,14 @@ TEST(gltfImport, CorruptFilesAreInputErrors) {
         expectInputError(writeFile("truncated.glb", b), "truncated at " + std::to_string(cut));
     }
     b = good;
+    b[binHeader] = static_cast<std::uint8_t>(b[binHeader] + 8);  // BIN length counts its own 8-byte header
+    b.resize(b.size() + 8, 0);                                    // ...with 8 bytes to spare for the total
+    b[8] = static_cast<std::uint8_t>(b[8] + 8);
+    ASSERT_NO_THROW(importGltf(writeFile("bin_plus_8.glb", b)));  // consistent: 8 more bytes of BIN
+    b.resize(b.size() - 8);
+    b[8] = static_cast<std::uint8_t>(b[8] - 8);
+    expectInputError(writeFile("bin_over_by_8.glb", b), "BIN chunk 8 bytes past the end");
+    b = good;
     b[0] = 'X';
     expectInputError(writeFile("magic.glb", b), "bad magic");
 
@@ -461,6 +470,50 @@ TEST(gltfImport, CorruptFilesAreInputErrors) {
     expectInputError(writeFile("garbage.gltf", std::vector<std::uint8_t>(text.begin(), text.end())), "truncated JSON");
     expectInputError(writeFile("empty.glb", {}), "empty file");
     expectInputError(test::scratchDir() / "absent.gltf", "missing file");
+}
+
+TEST(gltfImport, MutatedFilesNeverCrash) {
+    // A deterministic mutation fuzz: random byte, length and index corruptions of a small glb
+    // (with colours, an image view and a sparse accessor) must import or throw InputError.
+    std::vector<std::uint8_t> bin = squareBin();
+    const std::string accessors =
+        R"({"bufferView":0,"componentType":5126,"count":4,"type":"VEC3"},
+           {"bufferView":1,"componentType":5123,"count":6,"type":"SCALAR"},
+           {"bufferView":2,"componentType":5121,"normalized":true,"count":4,"type":"VEC4"})";
+    std::string json = squareJson(R"("attributes":{"POSITION":0,"COLOR_0":2},"indices":1,"material":0)", accessors);
+    json.replace(json.rfind('}'), 1, R"(,"materials":[{"pbrMetallicRoughness":{"baseColorTexture":{"index":0}}}],
+        "textures":[{"source":0}],"images":[{"bufferView":2,"mimeType":"image/png"}]})");
+    const std::vector<std::uint8_t> seed = glbBytes(json, bin);
+    ASSERT_NO_THROW(importGltf(writeFile("seed.glb", seed)));
+    std::mt19937 rng(1234);
+    int accepted = 0, rejected = 0;
+    for (int iter = 0; iter < 1500; ++iter) {
+        std::vector<std::uint8_t> b = seed;
+        const int edits = 1 + static_cast<int>(rng() % 4);
+        for (int e = 0; e < edits; ++e) {
+            const std::size_t at = rng() % b.size();
+            switch (rng() % 4) {
+                case 0: b[at] = static_cast<std::uint8_t>(rng()); break;
+                case 1: b[at] ^= static_cast<std::uint8_t>(1u << (rng() % 8)); break;
+                case 2: b[at] = std::isdigit(b[at]) ? static_cast<std::uint8_t>('0' + rng() % 10) : b[at]; break;
+                default: b.resize(at + 1); break;
+            }
+        }
+        try {
+            const scene::Scene s = importGltf(writeFile("mutant.glb", b));
+            for (const scene::Mesh& m : s.meshes) {
+                try {
+                    subdivide::refineMesh(m, 0);
+                } catch (const InputError&) {
+                }
+            }
+            ++accepted;
+        } catch (const InputError&) {
+            ++rejected;
+        }
+    }
+    EXPECT_GT(rejected, 0);
+    EXPECT_GT(accepted, 0);
 }
 
 }  // namespace
