@@ -20,5 +20,6 @@ void addGpuOptions(CLI::App& cmd, GpuOptions& options);
 
 Command registerBake(CLI::App& app);
 Command registerDoctor(CLI::App& app);
+Command registerInspect(CLI::App& app);
 
 }  // namespace heliograph::cli

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
     };
     add(&heliograph::cli::registerBake);
     add(&heliograph::cli::registerDoctor);
+    add(&heliograph::cli::registerInspect);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
