@@ -77,7 +77,9 @@ json describeScene(const scene::Scene& s, int level) {
                    {"faces", m.faceVertexCounts.size()}, {"points", m.points.size()},
                    {"material", m.material >= 0 ? json(s.materials[m.material].name) : json(nullptr)}};
         int refineLevel = m.subdivision.scheme == scene::SubdivisionScheme::None ? 0 : level;
-        scene::TriangleMesh t = subdivide::refineMesh(m, refineLevel, {});
+        subdivide::RefineOptions ro;
+        ro.source = s.sourcePath;  // mesh errors then name the file as well as the mesh
+        scene::TriangleMesh t = subdivide::refineMesh(m, refineLevel, ro);
         mj["refined"] = {{"level", refineLevel}, {"triangles", t.indices.size() / 3}, {"vertices", t.positions.size()}};
         const auto& tags = m.subdivision;
         mj["tags"] = {{"interpolateBoundary", tags.interpolateBoundary},
