@@ -1,0 +1,78 @@
+#include "pipeline/engine/graph.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace heliograph::engine {
+
+namespace {
+constexpr const char* kKeySchema = "heliograph stage key 1";
+
+void mergeLabels(NodeLabels& into, const NodeLabels& from) {
+    for (const auto& s : from.scenes)
+        if (std::find(into.scenes.begin(), into.scenes.end(), s) == into.scenes.end()) into.scenes.push_back(s);
+    if (into.environment.empty()) into.environment = from.environment;
+}
+}  // namespace
+
+std::string stageKey(const Stage& stage, const std::vector<std::string>& inputKeys, std::string* text) {
+    KeyBuilder k;
+    k.add("schema", kKeySchema);
+    k.add("stage", stage.name());
+    k.add("version", stage.version());
+    stage.describe(k);
+    auto pins = stage.inputPins();
+    for (std::size_t i = 0; i < inputKeys.size(); ++i)
+        k.add("input:" + (i < pins.size() ? pins[i].name : std::to_string(i)), inputKeys[i]);
+    if (text) *text = k.text();
+    return k.hash();
+}
+
+NodeId Graph::add(std::shared_ptr<const Stage> stage, std::vector<std::optional<NodeId>> inputs, const NodeLabels& labels) {
+    auto pins = stage->inputPins();
+    if (pins.size() != inputs.size())
+        throw std::logic_error(stage->name() + ": " + std::to_string(pins.size()) + " pins, " +
+                               std::to_string(inputs.size()) + " inputs wired");
+    std::vector<std::string> inputKeys;
+    for (std::size_t i = 0; i < pins.size(); ++i) {
+        if (!inputs[i]) {
+            if (!pins[i].optional) throw std::logic_error(stage->name() + ": required pin " + pins[i].name + " unwired");
+            inputKeys.push_back("-");
+            continue;
+        }
+        const Node& from = nodes_.at(*inputs[i]);
+        if (pins[i].artifact) {
+            if (!from.stage->persistent())
+                throw std::logic_error(stage->name() + ": artifact pin " + pins[i].name + " wired to " +
+                                       from.stage->name() + ", which keeps no artifact");
+        } else if (from.stage->outputType() != *pins[i].type) {
+            throw std::logic_error(stage->name() + ": pin " + pins[i].name + " expects " + pins[i].type->name() +
+                                   ", " + from.stage->name() + " produces " + from.stage->outputType().name());
+        }
+        inputKeys.push_back(from.key);
+    }
+    std::string text;
+    std::string key = stageKey(*stage, inputKeys, &text);
+    if (auto it = byKey_.find(key); it != byKey_.end()) {
+        mergeLabels(nodes_[it->second].labels, labels);
+        return it->second;
+    }
+    NodeId id = nodes_.size();
+    for (const auto& in : inputs)
+        if (in) nodes_[*in].consumers.push_back(id);
+    nodes_.push_back(Node{std::move(stage), std::move(inputs), key, std::move(text), labels, {}});
+    byKey_[key] = id;
+    return id;
+}
+
+void Graph::leaveOut(std::string stage, NodeLabels labels, std::string reason) {
+    leftOut_.push_back(LeftOut{std::move(stage), std::move(labels), std::move(reason)});
+}
+
+std::optional<NodeId> Graph::find(const std::string& key) const {
+    auto it = byKey_.find(key);
+    if (it == byKey_.end()) return std::nullopt;
+    return it->second;
+}
+
+}  // namespace heliograph::engine

@@ -1,0 +1,64 @@
+// The stage graph: nodes are stage instances, edges are pins. Adding a node computes its key
+// from its stage's description and its inputs' keys, so keys are known before anything runs; a
+// node whose key is already in the graph is the same node (one environment used by many scenes
+// is baked once per run). The planner also records stage instances it left out, with a reason.
+#pragma once
+
+#include "pipeline/engine/stage.h"
+
+#include <cstddef>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace heliograph::engine {
+
+using NodeId = std::size_t;
+
+// Who a node works for, for reports: scene file stems and an environment's source name.
+struct NodeLabels {
+    std::vector<std::string> scenes;
+    std::string environment;
+};
+
+struct Node {
+    std::shared_ptr<const Stage> stage;
+    std::vector<std::optional<NodeId>> inputs;  // one per input pin; nullopt = unwired optional
+    std::string key;
+    std::string keyText;  // what the key hashes, for plan --json
+    NodeLabels labels;
+    std::vector<NodeId> consumers;
+};
+
+struct LeftOut {
+    std::string stage;
+    NodeLabels labels;
+    std::string reason;
+};
+
+class Graph {
+public:
+    // Throws std::logic_error when the inputs do not match the stage's pins (count, types,
+    // a required pin left unwired).
+    NodeId add(std::shared_ptr<const Stage> stage, std::vector<std::optional<NodeId>> inputs,
+               const NodeLabels& labels = {});
+    void leaveOut(std::string stage, NodeLabels labels, std::string reason);
+
+    std::size_t size() const { return nodes_.size(); }
+    const Node& node(NodeId id) const { return nodes_.at(id); }
+    const std::vector<Node>& nodes() const { return nodes_; }
+    const std::vector<LeftOut>& leftOut() const { return leftOut_; }
+    std::optional<NodeId> find(const std::string& key) const;
+
+private:
+    std::vector<Node> nodes_;
+    std::map<std::string, NodeId> byKey_;
+    std::vector<LeftOut> leftOut_;
+};
+
+// The key of a stage with the given input keys ("-" for an unwired pin).
+std::string stageKey(const Stage& stage, const std::vector<std::string>& inputKeys, std::string* text = nullptr);
+
+}  // namespace heliograph::engine
