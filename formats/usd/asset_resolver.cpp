@@ -37,6 +37,19 @@ std::string AssetResolver::resolve(const std::string& authored, const std::strin
     return (base / p).lexically_normal().string();
 }
 
+void AssetResolver::setRoot(const std::string& directory, bool allowOutside) {
+    root_ = directory.empty() ? std::string() : fs::absolute(directory).lexically_normal().string();
+    allowOutside_ = allowOutside || root_.empty();
+}
+
+bool AssetResolver::withinRoot(const std::string& resolved) const {
+    if (allowOutside_) return true;
+    std::string pkg, member;
+    fs::path file = splitPackagePath(resolved, pkg, member) ? fs::path(pkg) : fs::path(resolved);
+    fs::path rel = fs::absolute(file).lexically_normal().lexically_relative(root_);
+    return !rel.empty() && *rel.begin() != "..";
+}
+
 std::shared_ptr<const UsdzPackage> AssetResolver::package(const std::string& path) {
     auto it = packages_.find(path);
     if (it != packages_.end()) return it->second;

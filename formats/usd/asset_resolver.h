@@ -1,5 +1,7 @@
 // Where layers and textures come from: plain files, or members of a .usdz package addressed as
 // "pkg.usdz[inner/path]". Relative asset paths resolve against the layer that authored them.
+// Every asset must also stay inside the asset root (the root layer's directory unless given), so
+// a scene from elsewhere cannot make us read @../../../../etc/passwd@; see withinRoot().
 #pragma once
 
 #include "formats/usd/usdz.h"
@@ -25,7 +27,17 @@ public:
     // Opens the package at `path` (cached).
     std::shared_ptr<const UsdzPackage> package(const std::string& path);
 
+    // directory:    the asset root; empty = no rule (everything is within it).
+    // allowOutside: --allow-outside-root: keep the root for messages but refuse nothing.
+    void setRoot(const std::string& directory, bool allowOutside);
+    const std::string& root() const { return root_; }
+    // Whether `resolved` (a plain path or a package member) lies inside the root. The test is
+    // lexical, on absolute normalised paths: ".." that climbs above the root is outside.
+    bool withinRoot(const std::string& resolved) const;
+
 private:
+    std::string root_;
+    bool allowOutside_ = true;
     std::map<std::string, std::shared_ptr<const UsdzPackage>> packages_;
 };
 

@@ -25,6 +25,22 @@ std::string lower(std::string s) {
     for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     return s;
 }
+std::string outsideRootMessage(const std::string& authored, const std::string& resolved, const std::string& root) {
+    return fmt::format("asset path @{}@ resolves to {}, outside the asset root {} (--allow-outside-root reads it anyway)",
+                       authored, fs::absolute(resolved).lexically_normal().string(), root);
+}
+// Where `value` (a field of some spec in `layer`) was authored; no line when it is not found
+// (a time sample, say).
+SourceLocation fieldLocation(const Layer& layer, const Value& value) {
+    for (const auto& [path, spec] : layer.specs)
+        for (const auto& [name, v] : spec.fields)
+            if (&v == &value) {
+                auto pos = spec.fieldPos.find(name);
+                TextPos at = pos != spec.fieldPos.end() ? pos->second : spec.pos;
+                return {layer.path, at.line, at.column};
+            }
+    return {layer.path, 0, 0};
+}
 }  // namespace
 
 std::shared_ptr<Layer> readLayer(const std::string& resolved, AssetResolver& resolver) {
@@ -47,6 +63,9 @@ struct Stage::Impl {
 
     std::shared_ptr<const Layer> loadLayer(const std::string& authored, const Layer* anchor, TextPos at) {
         std::string resolved = anchor ? s.resolver_.resolve(authored, anchor->path) : authored;
+        if (anchor && !s.resolver_.withinRoot(resolved))
+            throw InputError(SourceLocation{anchor->path, at.line, at.column},
+                             outsideRootMessage(authored, resolved, s.resolver_.root()));
         auto it = s.layers_.find(resolved);
         if (it != s.layers_.end()) return it->second;
         std::string pkg, member;
@@ -378,6 +397,8 @@ std::unique_ptr<Stage> Stage::open(const std::string& rootPath, const StageOptio
     stage->options_ = options;
     Impl impl{*stage};
     std::string path = fs::path(rootPath).lexically_normal().string();
+    stage->resolver_.setRoot(options.assetRoot.empty() ? fs::absolute(path).parent_path().string() : options.assetRoot,
+                             options.allowOutsideRoot);
     std::error_code ec;
     if (!fs::exists(path, ec)) throw InputError(path, "cannot open layer: file not found");
     stage->rootLayer_ = impl.loadLayer(path, nullptr, {});
@@ -512,7 +533,10 @@ std::vector<SdfPath> Stage::connections(const Prim& prim, const std::string& nam
 std::string Stage::resolveAsset(const Value& v, const Layer& layer) const {
     std::string authored;
     if (!v.asString(authored) || authored.empty()) return {};
-    return resolver_.resolve(authored, layer.path);
+    std::string resolved = resolver_.resolve(authored, layer.path);
+    if (!resolver_.withinRoot(resolved))
+        throw InputError(fieldLocation(layer, v), outsideRootMessage(authored, resolved, resolver_.root()));
+    return resolved;
 }
 
 }  // namespace heliograph::usd

@@ -16,6 +16,10 @@ namespace heliograph::usd {
 
 struct StageOptions {
     std::map<std::string, std::string> variantSelections;  // --variant set=sel overrides
+    // Layers and textures must resolve inside this directory (default: the root layer's, or the
+    // package's for .usdz); one outside is an InputError at the arc or attribute that named it.
+    std::string assetRoot;
+    bool allowOutsideRoot = false;  // --allow-outside-root: read them anyway
 };
 
 // A layer with its sublayers, strongest first.
@@ -103,7 +107,8 @@ public:
     std::vector<SdfPath> connections(const Prim& prim, const std::string& name) const;
     // Translates a path authored in `node`'s namespace into the stage's.
     SdfPath translate(const Prim& prim, int node, const SdfPath& path) const;
-    // Resolves an asset-valued attribute against the layer that authored it.
+    // Resolves an asset-valued attribute against the layer that authored it. Throws InputError
+    // (at the attribute) when it resolves outside the asset root.
     std::string resolveAsset(const Value& v, const Layer& authoringLayer) const;
 
 private:

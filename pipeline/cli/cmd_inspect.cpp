@@ -19,6 +19,8 @@ struct InspectArgs {
     std::string file;
     std::string complexity = "low";
     std::vector<std::string> variants;
+    std::string assetRoot;
+    bool allowOutsideRoot = false;
     bool json = false;
 };
 
@@ -53,6 +55,9 @@ Command registerInspect(CLI::App& app) {
     cmd->add_option("--complexity", a->complexity, "subdivision level for the refined counts: low|medium|high|veryhigh")
         ->check(CLI::IsMember({"low", "medium", "high", "veryhigh"}));
     cmd->add_option("--variant", a->variants, "variant selection SET=NAME (repeatable)");
+    cmd->add_option("--asset-root", a->assetRoot,
+                    "directory every USD layer and texture must resolve inside (default: the scene file's)");
+    cmd->add_flag("--allow-outside-root", a->allowOutsideRoot, "read USD assets that resolve outside the asset root");
     cmd->add_flag("--json", a->json, "print one JSON document");
     return [a]() {
         import::ImportOptions options;
@@ -67,6 +72,8 @@ Command registerInspect(CLI::App& app) {
         if (import::sceneFormat(a->file) == import::SceneFormat::Usd) {
             usd::StageOptions so;
             so.variantSelections = options.variantSelections;
+            so.assetRoot = a->assetRoot;
+            so.allowOutsideRoot = a->allowOutsideRoot;
             auto stage = usd::Stage::open(a->file, so);
             scene::Scene s = usd::importStage(*stage);
             if (!a->json) {

@@ -40,6 +40,10 @@ TEST(usdSharedAssets, EveryTextLayerImports) {
     fs::path root = assets / "usd";
     if (!fs::is_directory(root)) GTEST_SKIP() << "no shared/assets/usd";
     int imported = 0, failedAsExpected = 0;
+    // The collections reference shared layers in parent folders (usd-wg's _common): the asset root
+    // is the whole collection, not each layer's directory.
+    StageOptions options;
+    options.assetRoot = root.string();
     for (auto& entry : fs::recursive_directory_iterator(root)) {
         if (!entry.is_regular_file()) continue;
         std::string ext = entry.path().extension().string();
@@ -47,7 +51,7 @@ TEST(usdSharedAssets, EveryTextLayerImports) {
         std::string rel = fs::relative(entry.path(), root).generic_string();
         auto expected = expectedFailures().find(rel);
         try {
-            scene::Scene s = importUsd(entry.path());
+            scene::Scene s = importUsd(entry.path(), options);
             EXPECT_EQ(expected, expectedFailures().end()) << rel << " was expected to fail";
             ++imported;
         } catch (const InputError& e) {
