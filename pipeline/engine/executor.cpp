@@ -219,7 +219,7 @@ Value Executor::produce(NodeId id) {
         v = stage->run(Inputs(std::move(in)), ctx);
         if (keep && !options_.readOnly) {
             auto writer = cache_.create(key);
-            stage->save(v, *writer);
+            stage->save(v, *writer, ctx);
             json summary = stage->summarize(v);
             if (!summary.is_null()) writer->write("summary.json", summary.dump(1) + "\n");
             cache_.commit(*writer, {{"stage", stage->name()}, {"version", stage->version()}, {"key_text", keyText}});

@@ -30,6 +30,8 @@ enum class Status { Pending, Ran, Cached, LeftOut, Failed };
 const char* statusName(Status s);
 
 struct NodeRecord {
+    NodeRecord() = default;
+    NodeRecord(Status s, std::string why, double secs) : status(s), reason(std::move(why)), seconds(secs) {}
     Status status = Status::Pending;
     std::string reason;
     double seconds = 0.0;

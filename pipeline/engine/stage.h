@@ -81,7 +81,7 @@ public:
 
     // Kept outputs: written to the cache after run, read back (verified) instead of running.
     virtual bool persistent() const { return false; }
-    virtual void save(const Value&, ArtifactWriter&) const {}
+    virtual void save(const Value&, ArtifactWriter&, StageContext&) const {}
     virtual Value load(const ArtifactReader&, StageContext&) const { return {}; }
     // Small facts about the output the planner reads without loading it (kept as summary.json).
     virtual nlohmann::json summarize(const Value&) const { return nullptr; }

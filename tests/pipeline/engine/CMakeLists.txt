@@ -1,0 +1,4 @@
+heliograph_test(heliograph_engine_tests
+  SOURCES engine_test.cpp
+  LIBS heliograph_engine heliograph_core
+  LABELS unit)
