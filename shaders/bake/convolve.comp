@@ -3,6 +3,9 @@
 // direction N), the source mip to read it from (filtered importance sampling picks a coarser mip
 // for a low-density sample, Krivanek & Colbert 2008), and a weight. The table is the same for
 // every texel, so the per-sample work here is a basis change and one trilinear fetch.
+// Optionally the brightest texels of the environment (extracted on the CPU, removed from the
+// sampled cube) are added back by an exact sum with the GGX kernel: sampling alone turns small
+// bright sources (softboxes, the sun) into noise.
 #version 460
 #extension GL_GOOGLE_include_directive : require
 #include "bake_interface.h"
@@ -14,6 +17,7 @@ layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 layout(binding = 0) uniform samplerCube env;
 layout(binding = 1, rgba32f) uniform writeonly image2DArray dst;
 layout(std430, binding = 2) readonly buffer Samples { vec4 samples[]; };  // (dir.xyz, lod), (w, 0, 0, 0)
+layout(std430, binding = 3) readonly buffer Lights { vec4 lights[]; };  // (dir, solid angle), (rgb, 0)
 layout(push_constant) uniform Push { ConvolvePush p; };
 
 void main() {
@@ -43,5 +47,19 @@ void main() {
         vec3 l = t * dl.x + b * dl.y + n * dl.z;
         sum += w * textureLod(env, l, dl.w).rgb;
     }
-    imageStore(dst, ivec3(id), vec4(sum * p.weightScale, 1.0));
+    sum *= p.weightScale;
+    if (p.lightCount > 0u) {
+        // (n.h)^2 = (1 + n.l) / 2 for h = normalize(n + l); D with its 1/pi.
+        float a2 = p.alpha * p.alpha;
+        vec3 direct = vec3(0.0);
+        for (uint j = 0u; j < p.lightCount; ++j) {
+            vec4 dw = lights[2u * j];
+            float c = dot(n, dw.xyz);
+            if (c <= 0.0) continue;
+            float t = 0.5 * (1.0 + c) * (a2 - 1.0) + 1.0;
+            direct += lights[2u * j + 1u].rgb * (a2 / (PI * t * t) * c * dw.w);
+        }
+        sum += direct * p.lightScale;
+    }
+    imageStore(dst, ivec3(id), vec4(sum, 1.0));
 }

@@ -8,12 +8,14 @@
 #extension GL_GOOGLE_include_directive : require
 #include "bake_interface.h"
 #include "brdf.glsl"
+#include "constants.glsl"
 #include "cube.glsl"
 
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 layout(binding = 0) uniform sampler2DArray src;  // one mip of the environment, all six faces
 layout(binding = 1, rgba32f) uniform writeonly image2DArray dst;
 layout(std430, binding = 2) readonly buffer Texels { vec4 texels[]; };  // (direction, solid angle)
+layout(std430, binding = 3) readonly buffer Tiles { vec4 tileCones[]; };  // per 64 texels: (axis, half-angle)
 layout(push_constant) uniform Push { ConvolveExactPush p; };
 
 shared vec4 tileDir[64];
@@ -25,11 +27,24 @@ void main() {
     vec3 n = cubeDirection(id.z, (vec2(min(id.xy, uvec2(p.faceSize - 1u))) + 0.5) / float(p.faceSize));
     uint q = p.srcSize;
     uint total = 6u * q * q;
+    // The cone of this workgroup's output directions (uniform across the group, so skipping a
+    // tile below keeps the barriers in uniform control flow).
+    uvec2 lo = gl_WorkGroupID.xy * 8u, hi = min(lo + 8u, uvec2(p.faceSize));
+    vec3 axis = cubeDirection(id.z, (vec2(lo + hi) * 0.5) / float(p.faceSize));
+    float spread = 0.0;
+    for (uint k = 0u; k < 4u; ++k) {
+        vec2 corner = vec2((k & 1u) != 0u ? hi.x : lo.x, (k & 2u) != 0u ? hi.y : lo.y);
+        spread = max(spread, acos(clamp(dot(axis, cubeDirection(id.z, corner / float(p.faceSize))), -1.0, 1.0)));
+    }
     vec3 sum = vec3(0.0);
     float wsum = 0.0;
     // The workgroup walks the source texels in tiles of 64 held in shared memory: each texel is
     // fetched once per workgroup instead of once per invocation.
     for (uint base = 0u; base < total; base += 64u) {
+        // A tile entirely behind every direction of the group adds nothing (both kernels carry
+        // max(0, n.l)): about half the sphere is skipped.
+        vec4 cone = tileCones[base / 64u];
+        if (dot(axis, cone.xyz) <= -sin(min(spread + cone.w, 0.5 * PI))) continue;
         uint t = base + gl_LocalInvocationIndex;
         if (t < total) {
             tileDir[gl_LocalInvocationIndex] = texels[t];

@@ -28,6 +28,9 @@ struct ConvolvePush {
     uint rotatePerTexel; // 1: rotate the sample set about N by a per-texel hashed angle
     float weightScale;   // 1 / sum of weights
     uint mirror;         // 1: roughness 0, copy the radiance in direction N (lod 0), ignore samples
+    uint lightCount;     // bright texels summed exactly (removed from the sampled environment)
+    float lightScale;    // 1 / (4 W), W = the sample table's weight sum / sample count
+    float alpha;         // GGX alpha of this mip, for the exact light sum
 };
 
 struct ConvolveExactPush {

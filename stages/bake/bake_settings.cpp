@@ -12,6 +12,7 @@ BakeSettings BakeSettings::seed() {
     s.filteredImportanceSampling = false;
     s.irradianceMethod = IrradianceMethod::Sampled;
     s.prefilterMethod = PrefilterMethod::Sampled;
+    s.maxLightTexels = 0;
     s.rotatePerTexel = false;
     s.lutMethod = LutMethod::Sampled;
     s.lutSamples = 1024;

@@ -31,6 +31,11 @@ struct BakeSettings {
     std::uint32_t irradianceSourceSize = 32;  // face size of the mip the exact sum runs over
     PrefilterMethod prefilterMethod = PrefilterMethod::Hybrid;
     std::uint32_t maxExactSourceSize = 32;    // largest source mip an exact prefilter sum may use
+    // Bright-texel extraction for the importance-sampled mips (light_extraction.h): texels of the
+    // lightSourceSize mip brighter than lightThreshold x the mean, at most maxLightTexels.
+    std::uint32_t maxLightTexels = 1024;
+    std::uint32_t lightSourceSize = 64;
+    float lightThreshold = 2.0f;
     bool filteredImportanceSampling = true;  // false: every sample reads mip 0 (the seed)
     bool rotatePerTexel = false;
     float intensity = 1.0f;

@@ -5,6 +5,7 @@
 #include "pipeline/gpu/gpu_timer.h"
 #include "pipeline/gpu/vk_check.h"
 #include "shaders/common/bake_interface.h"
+#include "stages/bake/light_extraction.h"
 #include "stages/bake/sample_tables.h"
 
 #include <Imath/half.h>
@@ -50,11 +51,11 @@ struct Baker::Pipelines {
                      {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}, sizeof(DownsamplePush)),
           convolve(d, "bake/convolve.comp",
                    {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
-                    VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+                    VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
                    sizeof(ConvolvePush)),
           convolveExact(d, "bake/convolve_exact.comp",
                         {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
-                         VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+                         VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
                         sizeof(ConvolveExactPush)),
           brdf(d, "bake/brdf_lut.comp", {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
                sizeof(BrdfLutPush)),
@@ -161,21 +162,7 @@ BakeResult Baker::bakeTexture(std::shared_ptr<const gpu::Texture> equirect, cons
         }));
     }
     // The environment's mip chain (sampled by filtered importance sampling and by the renderer).
-    {
-        std::vector<VkDescriptorSet> sets;
-        for (std::uint32_t m = 1; m < plan.envMips; ++m)
-            sets.push_back(p_->downsample.makeSet({DescriptorWrite::sampled(env->storageView(m - 1), p_->nearestSampler, kGeneral),
-                                                   DescriptorWrite::storageImage(env->storageView(m))}));
-        result.passes.push_back(runPass("environment_mips", [&](VkCommandBuffer cmd) {
-            for (std::uint32_t m = 1; m < plan.envMips; ++m) {
-                gpu::computeToComputeBarrier(cmd);
-                DownsamplePush push{std::max(1u, size >> m)};
-                p_->downsample.bind(cmd, sets[m - 1], &push, sizeof push);
-                p_->downsample.dispatch2D(cmd, push.dstSize, push.dstSize, 6);
-            }
-            gpu::computeToComputeBarrier(cmd);
-        }));
-    }
+    result.passes.push_back(buildMips(*env, "environment_mips"));
     const bool fis = settings.filteredImportanceSampling;
 
     // Pass 2: irradiance.
@@ -189,11 +176,13 @@ BakeResult Baker::bakeTexture(std::shared_ptr<const gpu::Texture> equirect, cons
     } else {
         SampleTable table = irradianceSamples(settings.irradianceSamples, size, plan.envMips, fis);
         auto buf = tableBuffer(device_, table.data);
+        auto noLights = tableBuffer(device_, std::vector<float>{});
         VkDescriptorSet set = p_->convolve.makeSet({DescriptorWrite::sampled(env->view(), p_->cubeSampler, kGeneral),
                                                     DescriptorWrite::storageImage(irradiance->storageView(0)),
-                                                    DescriptorWrite::storageBuffer(buf->handle())});
+                                                    DescriptorWrite::storageBuffer(buf->handle()),
+                                                    DescriptorWrite::storageBuffer(noLights->handle())});
         ConvolvePush push{settings.irradianceSize, table.count, settings.rotatePerTexel ? 1u : 0u,
-                          float(1.0 / table.weightSum), 0u};
+                          float(1.0 / table.weightSum), 0u, 0u, 0.0f, 0.0f};
         result.passes.push_back(runPass("irradiance", [&](VkCommandBuffer cmd) {
             gpu::imageBarrier(cmd, *irradiance, VK_IMAGE_LAYOUT_UNDEFINED, kGeneral);
             p_->convolve.bind(cmd, set, &push, sizeof push);
@@ -211,11 +200,46 @@ BakeResult Baker::bakeTexture(std::shared_ptr<const gpu::Texture> equirect, cons
         region.extent = {size, size, 1};
         vkCmdCopyImage(cmd, env->image(), kGeneral, prefiltered->image(), kGeneral, 1, &region);
     }));
+    auto exactSize = [&](std::uint32_t m) {
+        return settings.prefilterMethod == PrefilterMethod::Hybrid
+                   ? exactSourceSize(mipRoughness(m, plan.prefilteredMips), settings.maxExactSourceSize, size)
+                   : 0u;
+    };
+    bool anySampled = false;
+    for (std::uint32_t m = 1; m < plan.prefilteredMips; ++m) anySampled |= exactSize(m) == 0;
+    // The importance-sampled mips read a cube with its brightest texels taken out; those come
+    // back through an exact sum in the same kernel.
+    std::shared_ptr<const gpu::Texture> sampledEnv = env;
+    BrightTexels bright;
+    if (anySampled && settings.maxLightTexels > 0) {
+        auto start = std::chrono::steady_clock::now();
+        std::uint32_t lightSize = std::min(settings.lightSourceSize, size), lightMip = 0;
+        while ((size >> lightMip) > lightSize) ++lightMip;
+        bright = extractBrightTexels(readbackLevel(*env, lightMip, kGeneral), lightSize, settings.maxLightTexels,
+                                     settings.lightThreshold);
+        if (bright.count()) {
+            std::vector<float> level0 = readbackLevel(*env, 0, kGeneral);
+            removeBrightTexels(level0, size, bright);
+            auto residual = pool_->allocCubemap(size, kWorkFormat, plan.envMips, kCubeUsage);
+            gpu::Buffer staging(device_, level0.size() * sizeof(float), VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
+            std::memcpy(staging.mapped(), level0.data(), level0.size() * sizeof(float));
+            device_->submitAndWait([&](VkCommandBuffer cmd) {
+                gpu::imageBarrier(cmd, *residual, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
+                gpu::copyBufferToTexture(cmd, staging, 0, *residual, 0);
+                gpu::imageBarrier(cmd, *residual, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, kGeneral);
+            });
+            PassTiming mips = buildMips(*residual, "bright_texel_extraction");
+            mips.wallMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+            result.passes.push_back(mips);
+            sampledEnv = residual;
+        }
+    }
+    result.brightTexels = bright.count();
+    result.brightEnergyFraction = bright.energyFraction;
+    auto lightBuf = tableBuffer(device_, bright.table);
     for (std::uint32_t m = 1; m < plan.prefilteredMips; ++m) {
         double roughness = mipRoughness(m, plan.prefilteredMips);
-        std::uint32_t q = settings.prefilterMethod == PrefilterMethod::Hybrid
-                              ? exactSourceSize(roughness, settings.maxExactSourceSize, size)
-                              : 0u;
+        std::uint32_t q = exactSize(m);
         if (q) {
             result.passes.push_back(runExact(fmt::format("prefilter_mip{}", m), *env, q, *prefiltered, m, true,
                                              float(roughness * roughness), nullptr));
@@ -223,11 +247,16 @@ BakeResult Baker::bakeTexture(std::shared_ptr<const gpu::Texture> equirect, cons
         }
         SampleTable table = ggxSamples(settings.prefilterSamples, roughness, size, plan.envMips, fis);
         auto buf = tableBuffer(device_, table.data);
-        VkDescriptorSet set = p_->convolve.makeSet({DescriptorWrite::sampled(env->view(), p_->cubeSampler, kGeneral),
+        VkDescriptorSet set = p_->convolve.makeSet({DescriptorWrite::sampled(sampledEnv->view(), p_->cubeSampler, kGeneral),
                                                     DescriptorWrite::storageImage(prefiltered->storageView(m)),
-                                                    DescriptorWrite::storageBuffer(buf->handle())});
+                                                    DescriptorWrite::storageBuffer(buf->handle()),
+                                                    DescriptorWrite::storageBuffer(lightBuf->handle())});
+        // W = E[NoL+] under the GGX pdf, estimated by the same samples, so the sampled and the
+        // exact parts share one normalisation.
+        double w = table.weightSum / settings.prefilterSamples;
         ConvolvePush push{std::max(1u, size >> m), table.count, settings.rotatePerTexel ? 1u : 0u,
-                          float(1.0 / table.weightSum), 0u};
+                          float(1.0 / table.weightSum), 0u, bright.count(), float(1.0 / (4.0 * w)),
+                          float(roughness * roughness)};
         result.passes.push_back(runPass(fmt::format("prefilter_mip{}", m), [&](VkCommandBuffer cmd) {
             p_->convolve.bind(cmd, set, &push, sizeof push);
             p_->convolve.dispatch2D(cmd, push.faceSize, push.faceSize, 6);
@@ -249,6 +278,38 @@ BakeResult Baker::bakeTexture(std::shared_ptr<const gpu::Texture> equirect, cons
     return result;
 }
 
+PassTiming Baker::buildMips(const gpu::Texture& cube, const std::string& name) {
+    const std::uint32_t mips = cube.desc().mipCount, size = cube.desc().width;
+    std::vector<VkDescriptorSet> sets;
+    for (std::uint32_t m = 1; m < mips; ++m)
+        sets.push_back(p_->downsample.makeSet({DescriptorWrite::sampled(cube.storageView(m - 1), p_->nearestSampler, kGeneral),
+                                               DescriptorWrite::storageImage(cube.storageView(m))}));
+    return runPass(name, [&](VkCommandBuffer cmd) {
+        for (std::uint32_t m = 1; m < mips; ++m) {
+            gpu::computeToComputeBarrier(cmd);
+            DownsamplePush push{std::max(1u, size >> m)};
+            p_->downsample.bind(cmd, sets[m - 1], &push, sizeof push);
+            p_->downsample.dispatch2D(cmd, push.dstSize, push.dstSize, 6);
+        }
+        gpu::computeToComputeBarrier(cmd);
+    });
+}
+
+std::vector<float> Baker::readbackLevel(const gpu::Texture& t, std::uint32_t mip, VkImageLayout layout) const {
+    const auto& d = t.desc();
+    if (d.format != VK_FORMAT_R32G32B32A32_SFLOAT) throw std::logic_error("readbackLevel reads RGBA32F textures");
+    std::size_t texels = std::size_t(std::max(1u, d.width >> mip)) * std::max(1u, d.height >> mip) * d.layers();
+    gpu::Buffer staging(device_, texels * 16, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+    device_->submitAndWait([&](VkCommandBuffer cmd) {
+        gpu::imageBarrier(cmd, t, layout, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, int(mip));
+        gpu::copyTextureToBuffer(cmd, t, mip, staging, 0);
+        gpu::imageBarrier(cmd, t, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, layout, int(mip));
+    });
+    std::vector<float> out(texels * 4);
+    std::memcpy(out.data(), staging.mapped(), out.size() * sizeof(float));
+    return out;
+}
+
 PassTiming Baker::runExact(const std::string& name, const gpu::Texture& env, std::uint32_t srcSize,
                            const gpu::Texture& dst, std::uint32_t dstMip, bool ggx, float alpha,
                            const std::function<void(VkCommandBuffer)>& before) {
@@ -256,9 +317,11 @@ PassTiming Baker::runExact(const std::string& name, const gpu::Texture& env, std
     std::uint32_t srcMip = 0;
     while ((env.desc().width >> srcMip) > srcSize) ++srcMip;
     auto buf = tableBuffer(device_, cubeTexelTable(srcSize));
+    auto cones = tableBuffer(device_, cubeTileCones(srcSize));
     VkDescriptorSet set = p_->convolveExact.makeSet({DescriptorWrite::sampled(env.storageView(srcMip), p_->nearestSampler, kGeneral),
                                                      DescriptorWrite::storageImage(dst.storageView(dstMip)),
-                                                     DescriptorWrite::storageBuffer(buf->handle())});
+                                                     DescriptorWrite::storageBuffer(buf->handle()),
+                                                     DescriptorWrite::storageBuffer(cones->handle())});
     ConvolveExactPush push{std::max(1u, dst.desc().width >> dstMip), srcSize, ggx ? 1u : 0u, alpha};
     return runPass(name, [&](VkCommandBuffer cmd) {
         if (before) before(cmd);

@@ -30,6 +30,8 @@ struct BakeResult {
     EnvironmentPtr environment;
     BakePlan plan;
     std::vector<PassTiming> passes;
+    std::uint32_t brightTexels = 0;     // texels summed exactly in the sampled mips
+    double brightEnergyFraction = 0.0;  // the share of the environment's power they carry
 };
 
 // A float RGBA (or RG) copy of a texture's texels in KTX2 order: per mip, faces consecutively.
@@ -76,6 +78,10 @@ public:
 private:
     struct Pipelines;
     PassTiming runPass(const std::string& name, const std::function<void(VkCommandBuffer)>& record);
+    // Rebuilds mips 1.. of a cube from its mip 0 (solid-angle weighted), in GENERAL layout.
+    PassTiming buildMips(const gpu::Texture& cube, const std::string& name);
+    // One level of an RGBA32F texture currently in `layout`, as floats.
+    std::vector<float> readbackLevel(const gpu::Texture& t, std::uint32_t mip, VkImageLayout layout) const;
     // One exact-summation pass (convolve_exact.comp) from env's srcSize mip into dst's dstMip.
     PassTiming runExact(const std::string& name, const gpu::Texture& env, std::uint32_t srcSize, const gpu::Texture& dst,
                         std::uint32_t dstMip, bool ggx, float alpha, const std::function<void(VkCommandBuffer)>& before);

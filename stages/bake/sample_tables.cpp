@@ -95,6 +95,27 @@ std::vector<float> cubeTexelTable(std::uint32_t size) {
     return out;
 }
 
+std::vector<float> cubeTileCones(std::uint32_t size) {
+    std::vector<float> texels = cubeTexelTable(size), out;
+    const std::size_t n = texels.size() / 4;
+    // A texel's corners lie within ~(pi/2)/size * sqrt(2) of its centre near a face centre and
+    // less elsewhere; 1.2x that is a safe angular radius for every texel.
+    const double texelRadius = 1.2 * std::sqrt(2.0) * (std::numbers::pi / 2.0) / size;
+    for (std::size_t base = 0; base < n; base += 64) {
+        std::size_t end = std::min(n, base + 64);
+        glm::dvec3 axis(0.0);
+        for (std::size_t i = base; i < end; ++i) axis += glm::dvec3(texels[4 * i], texels[4 * i + 1], texels[4 * i + 2]);
+        axis = glm::normalize(axis);
+        double spread = 0;
+        for (std::size_t i = base; i < end; ++i) {
+            glm::dvec3 d(texels[4 * i], texels[4 * i + 1], texels[4 * i + 2]);
+            spread = std::max(spread, std::acos(std::clamp(glm::dot(axis, d), -1.0, 1.0)));
+        }
+        out.insert(out.end(), {float(axis.x), float(axis.y), float(axis.z), float(spread + texelRadius)});
+    }
+    return out;
+}
+
 std::vector<std::pair<double, double>> gaussLegendre(std::uint32_t n) {
     std::vector<std::pair<double, double>> out(n);
     for (std::uint32_t i = 0; i < n; ++i) {

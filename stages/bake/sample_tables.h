@@ -36,6 +36,9 @@ namespace heliograph::bake {
 // Every texel of a size^2 cube: (direction xyz, exact solid angle) in layer-major, row-major
 // order, for shaders/bake/convolve_exact.comp.
 std::vector<float> cubeTexelTable(std::uint32_t size);
+// For each run of 64 consecutive entries of cubeTexelTable: (axis xyz, half-angle) of a cone
+// holding every texel of the run entirely (centres plus each texel's angular radius).
+std::vector<float> cubeTileCones(std::uint32_t size);
 
 // Gauss-Legendre nodes and weights on [0, 1] (n points; exact for polynomials of degree 2n - 1).
 std::vector<std::pair<double, double>> gaussLegendre(std::uint32_t n);

@@ -8,6 +8,8 @@
 #include "tests/support/test_paths.h"
 
 #include <cstdio>
+#include <cstdlib>
+#include <string>
 #include <random>
 
 namespace heliograph::test {
@@ -48,10 +50,17 @@ TEST_P(RealHdrAccuracy, IrradianceAndPrefilteredMipsMatchBruteForceIntegration) 
     SourceIntegrator ref(src);
 
     bake::BakeSettings s;  // the defaults a user gets: 256^2 cube, 1024 GGX, 2048 irradiance samples
+    if (const char* t = std::getenv("HG_LIGHT_THRESHOLD")) s.lightThreshold = std::stof(t);
+    if (const char* t = std::getenv("HG_LIGHT_MAX")) s.maxLightTexels = std::stoul(t);
+    if (const char* t = std::getenv("HG_LIGHT_SIZE")) s.lightSourceSize = std::stoul(t);
+    if (const char* t = std::getenv("HG_SAMPLES")) s.prefilterSamples = std::stoul(t);
+    if (const char* t = std::getenv("HG_ROTATE")) s.rotatePerTexel = std::stoi(t) != 0;
     s.lutSize = 16;
     s.lutSamples = 8;
     auto lut = baker().bakeBrdfLut(s, nullptr);
     auto r = baker().bakeLatLong(src.rgba.data(), src.width, src.height, s, lut, path.string());
+    std::printf("%s: %u bright texels carry %.1f%% of the power\n", GetParam(), r.brightTexels,
+                100.0 * r.brightEnergyFraction);
     bake::HostTexture irr = baker().readback(*r.environment->irradiance);
     bake::HostTexture pre = baker().readback(*r.environment->prefiltered);
     const std::uint32_t mips = r.environment->prefiltered_mip_count;
@@ -60,15 +69,13 @@ TEST_P(RealHdrAccuracy, IrradianceAndPrefilteredMipsMatchBruteForceIntegration) 
     std::printf("%s irradiance:           mean %.4f  max %.4f\n", GetParam(), ei.mean, ei.max);
     EXPECT_LT(ei.mean, 0.01);
     EXPECT_LT(ei.max, 0.05);
-    // Mips 2 and 4 (roughness 0.5 and 1) are asserted. Mip 1 (roughness 0.25) is still importance
-    // sampled, and its error on HDRs with small bright sources is printed for the record, not
-    // bounded: 1024 samples leave it noisy (see README, "Accuracy").
+    // Mips 2 and 4 (roughness 0.5 and 1) are exact sums; mip 1 (roughness 0.25) is importance
+    // sampled with its bright texels summed exactly, hence its looser bound.
     for (std::uint32_t mip : {1u, 2u, mips - 1}) {
         double roughness = bake::mipRoughness(mip, mips);
         ErrorStats ep = compare(pre, mip, 120, [&](const glm::dvec3& n) { return ref.prefiltered(n, roughness); });
         std::printf("%s prefiltered mip %u (r %.2f): mean %.4f  max %.4f\n", GetParam(), mip, roughness, ep.mean, ep.max);
-        if (mip == 1) continue;
-        EXPECT_LT(ep.mean, 0.01);
+        EXPECT_LT(ep.mean, mip == 1 ? 0.015 : 0.01);
         EXPECT_LT(ep.max, 0.10);
     }
 }

@@ -1,0 +1,30 @@
+// Bright-texel extraction for the sampled prefilter mips. Where most of an environment's energy
+// sits in a few small sources, GGX importance sampling turns them into noise (26% mean error at
+// roughness 0.25 on the studio HDR). The brightest texels of one mip are taken out of the cube
+// and added back by an exact sum (shaders/bake/convolve.comp); the remaining low-contrast
+// environment samples well.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace heliograph::bake {
+
+struct BrightTexels {
+    std::uint32_t size = 0;              // face size of the mip they were taken from
+    std::vector<std::uint32_t> indices;  // (face * size + y) * size + x
+    std::vector<float> table;            // per texel: (dir xyz, solid angle), (rgb, 0)
+    double energyFraction = 0.0;         // share of the environment's luminous power they carry
+    std::uint32_t count() const { return static_cast<std::uint32_t>(indices.size()); }
+};
+
+// Picks, from an RGBA cube level of face size `size`, the texels brighter than `threshold` x the
+// solid-angle-weighted mean luminance, the most energetic first, at most `maxCount`.
+BrightTexels extractBrightTexels(const std::vector<float>& level, std::uint32_t size, std::uint32_t maxCount,
+                                 double threshold);
+
+// Zeroes, in a finer RGBA level of face size `fineSize`, the block under each extracted texel, so
+// that the mip chain rebuilt from it carries exactly the energy the exact sum does not.
+void removeBrightTexels(std::vector<float>& fineLevel, std::uint32_t fineSize, const BrightTexels& bright);
+
+}  // namespace heliograph::bake
