@@ -21,5 +21,6 @@ void addGpuOptions(CLI::App& cmd, GpuOptions& options);
 Command registerBake(CLI::App& app);
 Command registerDoctor(CLI::App& app);
 Command registerInspect(CLI::App& app);
+Command registerRender(CLI::App& app);
 
 }  // namespace heliograph::cli

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
     add(&heliograph::cli::registerBake);
     add(&heliograph::cli::registerDoctor);
     add(&heliograph::cli::registerInspect);
+    add(&heliograph::cli::registerRender);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

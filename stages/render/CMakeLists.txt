@@ -1,0 +1,14 @@
+# RenderScene: PBR turntables on Vulkan (dynamic rendering, MSAA, shadow map, split-sum IBL).
+add_library(heliograph_render STATIC
+  turntable.cpp
+  render_plan.cpp
+  frame_data.cpp
+  gpu_scene.cpp
+  pipelines.cpp
+  attachments.cpp
+  view_setup.cpp
+  tonemap.cpp)
+target_include_directories(heliograph_render PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(heliograph_render
+  PUBLIC heliograph_environment heliograph_gpu heliograph_scene heliograph_core glm::glm
+  PRIVATE heliograph_subdivide heliograph_image heliograph_shaders OpenImageIO::OpenImageIO fmt::fmt)

@@ -1,0 +1,83 @@
+// The scene's GPU resources: refined meshes (positions in one vertex stream so the shadow pass
+// reads 12 bytes a vertex, everything else in a second) and decoded material textures with
+// their samplers, shared between materials that name the same image.
+#pragma once
+
+#include "formats/scene.h"
+#include "pipeline/gpu/buffer.h"
+#include "pipeline/gpu/texture_pool.h"
+
+#include <array>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace heliograph::render {
+
+// Interleaved second stream: normal, uv, tangent, colour (52 bytes).
+struct VertexAttributes {
+    glm::vec3 normal;
+    glm::vec2 uv;
+    glm::vec4 tangent;
+    glm::vec4 color;
+};
+static_assert(sizeof(VertexAttributes) == 52);  // 3+2+4+4 floats
+
+struct GpuMesh {
+    std::unique_ptr<gpu::Buffer> positions;
+    std::unique_ptr<gpu::Buffer> attributes;
+    std::unique_ptr<gpu::Buffer> indices;
+    std::vector<scene::TriangleMesh::Range> ranges;
+    std::uint32_t vertexCount = 0;
+    std::uint64_t triangleCount = 0;
+    bool hasColors = false;
+    bool doubleSided = false;
+    glm::dvec3 center{0.0};  // object-space bounds centre (for sorting blended draws)
+};
+
+// Fills missing normals (area-weighted), a missing uv set (zeros), tangents and colours with
+// neutral defaults, then uploads.
+GpuMesh uploadMesh(std::shared_ptr<const gpu::Device> device, scene::TriangleMesh mesh);
+
+// One decoded image in a sampler-ready form (RGBA8, sRGB or linear, full mip chain).
+struct GpuTexture {
+    std::shared_ptr<const gpu::Texture> texture;
+    VkSampler sampler = VK_NULL_HANDLE;
+};
+
+class TextureCache {
+public:
+    TextureCache(std::shared_ptr<const gpu::Device> device, std::shared_ptr<gpu::TexturePool> pool);
+    ~TextureCache();
+    TextureCache(const TextureCache&) = delete;
+    TextureCache& operator=(const TextureCache&) = delete;
+
+    // The texture `ref` names, decoded once per (image, sRGB) and uploaded with mips; null (and a
+    // warning appended) when the image is missing or unreadable.
+    const GpuTexture* get(const scene::TextureRef& ref, std::vector<std::string>& warnings);
+    // A 1x1 white texture for unused slots.
+    GpuTexture white();
+
+private:
+    VkSampler sampler(scene::Wrap s, scene::Wrap t);
+    std::shared_ptr<const gpu::Texture> upload(const std::vector<std::uint8_t>& rgba8, std::uint32_t w,
+                                               std::uint32_t h, bool srgb);
+
+    std::shared_ptr<const gpu::Device> device_;
+    std::shared_ptr<gpu::TexturePool> pool_;
+    std::map<std::string, std::unique_ptr<GpuTexture>> textures_;  // key: source + srgb + wraps
+    std::map<std::string, bool> failed_;
+    std::map<std::pair<int, int>, VkSampler> samplers_;
+    std::shared_ptr<const gpu::Texture> white_;
+};
+
+// Decodes an image file or embedded bytes into RGBA8 (grey replicated, alpha 1 when absent).
+// Throws InputError when it cannot be read.
+struct DecodedImage {
+    std::uint32_t width = 0, height = 0;
+    std::vector<std::uint8_t> rgba8;
+};
+DecodedImage decodeTexture(const scene::TextureRef& ref);
+
+}  // namespace heliograph::render

@@ -1,0 +1,246 @@
+#include "stages/render/pipelines.h"
+
+#include "pipeline/gpu/vk_check.h"
+#include "shaders/registry.h"
+#include "shaders/render/render_interface.h"
+#include "stages/render/gpu_scene.h"
+
+#include <array>
+
+namespace heliograph::render {
+
+namespace {
+
+VkDescriptorSetLayout makeSetLayout(VkDevice d, const std::vector<VkDescriptorSetLayoutBinding>& bindings) {
+    VkDescriptorSetLayoutCreateInfo ci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    ci.bindingCount = static_cast<std::uint32_t>(bindings.size());
+    ci.pBindings = bindings.data();
+    VkDescriptorSetLayout l = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateDescriptorSetLayout(d, &ci, nullptr, &l));
+    return l;
+}
+
+VkDescriptorSetLayoutBinding binding(std::uint32_t b, VkDescriptorType type, VkShaderStageFlags stages) {
+    return {b, type, 1, stages, nullptr};
+}
+
+}  // namespace
+
+RenderPipelines::RenderPipelines(std::shared_ptr<const gpu::Device> device) : device_(std::move(device)) {
+    VkDevice d = device_->handle();
+    const VkShaderStageFlags vf = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+    frameLayout = makeSetLayout(d, {binding(0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, vf)});
+    drawLayout = makeSetLayout(d, {binding(0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, vf)});
+    lightsLayout = makeSetLayout(d, {binding(0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT)});
+    std::vector<VkDescriptorSetLayoutBinding> material;
+    for (std::uint32_t b = 0; b <= BINDING_BRDF_LUT; ++b)
+        material.push_back(binding(b, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT));
+    material.push_back(binding(BINDING_MATERIAL, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT));
+    materialLayout = makeSetLayout(d, material);
+
+    std::array<VkDescriptorSetLayout, 4> sets = {frameLayout, drawLayout, lightsLayout, materialLayout};
+    VkPipelineLayoutCreateInfo pl{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    pl.setLayoutCount = static_cast<std::uint32_t>(sets.size());
+    pl.pSetLayouts = sets.data();
+    VK_CHECK(vkCreatePipelineLayout(d, &pl, nullptr, &pbrLayout));
+    setCounts_.push_back(pl.setLayoutCount);
+
+    VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(gpu_layout::ShadowPush)};
+    VkPipelineLayoutCreateInfo sl{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    sl.pushConstantRangeCount = 1;
+    sl.pPushConstantRanges = &push;
+    VK_CHECK(vkCreatePipelineLayout(d, &sl, nullptr, &shadowLayout));
+    setCounts_.push_back(sl.setLayoutCount);
+
+    pbrVert_ = module("render/pbr.vert");
+    pbrFrag_ = module("render/pbr.frag");
+    bgVert_ = module("render/background.vert");
+    bgFrag_ = module("render/background.frag");
+    shadowVert_ = module("render/shadow.vert");
+    buildShadow();
+}
+
+RenderPipelines::~RenderPipelines() {
+    VkDevice d = device_->handle();
+    destroyColorPipelines();
+    vkDestroyPipeline(d, shadow, nullptr);
+    for (VkShaderModule m : modules_) vkDestroyShaderModule(d, m, nullptr);
+    vkDestroyPipelineLayout(d, pbrLayout, nullptr);
+    vkDestroyPipelineLayout(d, shadowLayout, nullptr);
+    for (VkDescriptorSetLayout l : {frameLayout, drawLayout, lightsLayout, materialLayout})
+        vkDestroyDescriptorSetLayout(d, l, nullptr);
+}
+
+VkShaderModule RenderPipelines::module(const char* name) {
+    auto words = shaders::spirv(name);
+    VkShaderModuleCreateInfo ci{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+    ci.codeSize = words.size_bytes();
+    ci.pCode = words.data();
+    VkShaderModule m = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateShaderModule(device_->handle(), &ci, nullptr, &m));
+    modules_.push_back(m);
+    return m;
+}
+
+void RenderPipelines::destroyColorPipelines() {
+    VkDevice d = device_->handle();
+    for (VkPipeline* p : {&opaque, &blend, &background}) {
+        vkDestroyPipeline(d, *p, nullptr);
+        *p = VK_NULL_HANDLE;
+    }
+}
+
+void RenderPipelines::ensureSamples(VkSampleCountFlagBits s) {
+    if (opaque && s == samples) return;
+    destroyColorPipelines();
+    samples = s;
+    opaque = buildColor(false, false);
+    blend = buildColor(true, false);
+    background = buildColor(false, true);
+}
+
+namespace {
+
+struct VertexInput {
+    std::array<VkVertexInputBindingDescription, 2> bindings{};
+    std::array<VkVertexInputAttributeDescription, 5> attributes{};
+    VkPipelineVertexInputStateCreateInfo state{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+
+    explicit VertexInput(bool full) {
+        bindings[0] = {0, sizeof(glm::vec3), VK_VERTEX_INPUT_RATE_VERTEX};
+        bindings[1] = {1, sizeof(VertexAttributes), VK_VERTEX_INPUT_RATE_VERTEX};
+        attributes[0] = {0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0};
+        attributes[1] = {1, 1, VK_FORMAT_R32G32B32_SFLOAT, offsetof(VertexAttributes, normal)};
+        attributes[2] = {2, 1, VK_FORMAT_R32G32_SFLOAT, offsetof(VertexAttributes, uv)};
+        attributes[3] = {3, 1, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(VertexAttributes, tangent)};
+        attributes[4] = {4, 1, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(VertexAttributes, color)};
+        state.vertexBindingDescriptionCount = full ? 2 : 1;
+        state.pVertexBindingDescriptions = bindings.data();
+        state.vertexAttributeDescriptionCount = full ? 5 : 1;
+        state.pVertexAttributeDescriptions = attributes.data();
+    }
+};
+
+VkPipelineShaderStageCreateInfo stage(VkShaderStageFlagBits s, VkShaderModule m) {
+    VkPipelineShaderStageCreateInfo i{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+    i.stage = s;
+    i.module = m;
+    i.pName = "main";
+    return i;
+}
+
+}  // namespace
+
+VkPipeline RenderPipelines::buildColor(bool blended, bool backgroundPass) {
+    std::vector<VkPipelineShaderStageCreateInfo> stages = {
+        stage(VK_SHADER_STAGE_VERTEX_BIT, backgroundPass ? bgVert_ : pbrVert_),
+        stage(VK_SHADER_STAGE_FRAGMENT_BIT, backgroundPass ? bgFrag_ : pbrFrag_)};
+    VertexInput vi(true);
+    VkPipelineVertexInputStateCreateInfo emptyInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+    VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+    ia.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+    VkPipelineViewportStateCreateInfo vp{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+    vp.viewportCount = 1;
+    vp.scissorCount = 1;
+    VkPipelineRasterizationStateCreateInfo rs{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+    rs.polygonMode = VK_POLYGON_MODE_FILL;
+    rs.cullMode = VK_CULL_MODE_NONE;  // dynamic per draw
+    rs.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+    rs.lineWidth = 1.0f;
+    VkPipelineMultisampleStateCreateInfo ms{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+    ms.rasterizationSamples = samples;
+    VkPipelineDepthStencilStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+    ds.depthTestEnable = backgroundPass ? VK_FALSE : VK_TRUE;
+    ds.depthWriteEnable = (backgroundPass || blended) ? VK_FALSE : VK_TRUE;
+    ds.depthCompareOp = VK_COMPARE_OP_LESS;
+    VkPipelineColorBlendAttachmentState ba{};
+    ba.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
+                        VK_COLOR_COMPONENT_A_BIT;
+    if (blended) {
+        // Straight alpha in, premultiplied in the target: colour = a*src + (1-a)*dst, alpha "over".
+        ba.blendEnable = VK_TRUE;
+        ba.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
+        ba.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+        ba.colorBlendOp = VK_BLEND_OP_ADD;
+        ba.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+        ba.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+        ba.alphaBlendOp = VK_BLEND_OP_ADD;
+    }
+    VkPipelineColorBlendStateCreateInfo cb{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+    cb.attachmentCount = 1;
+    cb.pAttachments = &ba;
+    std::array<VkDynamicState, 4> dyn = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR,
+                                         VK_DYNAMIC_STATE_CULL_MODE, VK_DYNAMIC_STATE_FRONT_FACE};
+    VkPipelineDynamicStateCreateInfo dy{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
+    dy.dynamicStateCount = backgroundPass ? 2u : 4u;
+    dy.pDynamicStates = dyn.data();
+    VkFormat color = kColorFormat;
+    VkPipelineRenderingCreateInfo ri{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
+    ri.colorAttachmentCount = 1;
+    ri.pColorAttachmentFormats = &color;
+    ri.depthAttachmentFormat = kDepthFormat;
+
+    VkGraphicsPipelineCreateInfo ci{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
+    ci.pNext = &ri;
+    ci.stageCount = static_cast<std::uint32_t>(stages.size());
+    ci.pStages = stages.data();
+    ci.pVertexInputState = backgroundPass ? &emptyInput : &vi.state;
+    ci.pInputAssemblyState = &ia;
+    ci.pViewportState = &vp;
+    ci.pRasterizationState = &rs;
+    ci.pMultisampleState = &ms;
+    ci.pDepthStencilState = &ds;
+    ci.pColorBlendState = &cb;
+    ci.pDynamicState = &dy;
+    ci.layout = pbrLayout;
+    VkPipeline p = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateGraphicsPipelines(device_->handle(), VK_NULL_HANDLE, 1, &ci, nullptr, &p));
+    return p;
+}
+
+void RenderPipelines::buildShadow() {
+    VkPipelineShaderStageCreateInfo st = stage(VK_SHADER_STAGE_VERTEX_BIT, shadowVert_);
+    VertexInput vi(false);
+    VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+    ia.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+    VkPipelineViewportStateCreateInfo vp{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+    vp.viewportCount = 1;
+    vp.scissorCount = 1;
+    VkPipelineRasterizationStateCreateInfo rs{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+    rs.polygonMode = VK_POLYGON_MODE_FILL;
+    rs.cullMode = VK_CULL_MODE_NONE;  // both sides cast: no winding assumptions about casters
+    rs.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+    rs.depthBiasEnable = VK_TRUE;
+    rs.depthBiasConstantFactor = 2.0f;
+    rs.depthBiasSlopeFactor = 2.0f;
+    rs.lineWidth = 1.0f;
+    VkPipelineMultisampleStateCreateInfo ms{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+    ms.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+    VkPipelineDepthStencilStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+    ds.depthTestEnable = VK_TRUE;
+    ds.depthWriteEnable = VK_TRUE;
+    ds.depthCompareOp = VK_COMPARE_OP_LESS;
+    VkPipelineColorBlendStateCreateInfo cb{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+    std::array<VkDynamicState, 2> dyn = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+    VkPipelineDynamicStateCreateInfo dy{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
+    dy.dynamicStateCount = static_cast<std::uint32_t>(dyn.size());
+    dy.pDynamicStates = dyn.data();
+    VkPipelineRenderingCreateInfo ri{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
+    ri.depthAttachmentFormat = kDepthFormat;
+    VkGraphicsPipelineCreateInfo ci{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
+    ci.pNext = &ri;
+    ci.stageCount = 1;
+    ci.pStages = &st;
+    ci.pVertexInputState = &vi.state;
+    ci.pInputAssemblyState = &ia;
+    ci.pViewportState = &vp;
+    ci.pRasterizationState = &rs;
+    ci.pMultisampleState = &ms;
+    ci.pDepthStencilState = &ds;
+    ci.pColorBlendState = &cb;
+    ci.pDynamicState = &dy;
+    ci.layout = shadowLayout;
+    VK_CHECK(vkCreateGraphicsPipelines(device_->handle(), VK_NULL_HANDLE, 1, &ci, nullptr, &shadow));
+}
+
+}  // namespace heliograph::render

@@ -1,0 +1,47 @@
+// Descriptor-set layouts and graphics pipelines of the renderer. Every PBR pipeline shares one
+// pipeline layout of exactly four sets (0 frame, 1 draw, 2 lights, 3 material + shadow + IBL),
+// so sets bound once stay bound across pipeline switches; the shadow pass has no sets at all.
+#pragma once
+
+#include "pipeline/gpu/device.h"
+
+#include <memory>
+#include <vector>
+
+namespace heliograph::render {
+
+inline constexpr VkFormat kColorFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+inline constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+
+class RenderPipelines {
+public:
+    explicit RenderPipelines(std::shared_ptr<const gpu::Device> device);
+    ~RenderPipelines();
+    RenderPipelines(const RenderPipelines&) = delete;
+    RenderPipelines& operator=(const RenderPipelines&) = delete;
+
+    // (Re)builds the colour pipelines for a sample count (cheap on lavapipe: a few ms).
+    void ensureSamples(VkSampleCountFlagBits samples);
+
+    VkDescriptorSetLayout frameLayout = VK_NULL_HANDLE, drawLayout = VK_NULL_HANDLE, lightsLayout = VK_NULL_HANDLE,
+                          materialLayout = VK_NULL_HANDLE;
+    VkPipelineLayout pbrLayout = VK_NULL_HANDLE, shadowLayout = VK_NULL_HANDLE;
+    VkPipeline opaque = VK_NULL_HANDLE, blend = VK_NULL_HANDLE, background = VK_NULL_HANDLE, shadow = VK_NULL_HANDLE;
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+
+    // Set counts of every pipeline layout built, for the at-most-4 check.
+    const std::vector<std::uint32_t>& layoutSetCounts() const { return setCounts_; }
+
+private:
+    VkShaderModule module(const char* name);
+    void destroyColorPipelines();
+    VkPipeline buildColor(bool blended, bool backgroundPass);
+    void buildShadow();
+
+    std::shared_ptr<const gpu::Device> device_;
+    std::vector<VkShaderModule> modules_;
+    std::vector<std::uint32_t> setCounts_;
+    VkShaderModule pbrVert_{}, pbrFrag_{}, bgVert_{}, bgFrag_{}, shadowVert_{};
+};
+
+}  // namespace heliograph::render

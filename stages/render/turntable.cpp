@@ -1,0 +1,614 @@
+#include "stages/render/turntable.h"
+
+#include "pipeline/core/error.h"
+#include "pipeline/gpu/buffer.h"
+#include "pipeline/gpu/compute.h"
+#include "pipeline/gpu/gpu_timer.h"
+#include "pipeline/gpu/vk_check.h"
+#include "shaders/render/render_interface.h"
+#include "stages/render/attachments.h"
+#include "stages/render/frame_data.h"
+#include "stages/render/gpu_scene.h"
+#include "stages/render/pipelines.h"
+#include "stages/render/tonemap.h"
+#include "stages/render/view_setup.h"
+#include "stages/subdivide/refine.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+
+namespace heliograph::render {
+
+namespace gl = gpu_layout;
+static_assert(sizeof(gl::FrameUniforms) % 16 == 0 && sizeof(gl::DrawUniforms) % 16 == 0 &&
+              sizeof(gl::MaterialUniforms) % 16 == 0 && sizeof(gl::LightUniforms) % 16 == 0);
+
+namespace {
+
+struct Draw {
+    int mesh = -1;
+    std::uint32_t range = 0;
+    int material = 0;  // index into the material slots (the default material is the last)
+    glm::dmat4 world{1.0};
+    float vertexColorMode = 0.0f;  // DrawUniforms::flags.x
+    bool doubleSided = false;
+    bool blended = false;
+};
+
+VkDeviceSize alignUp(VkDeviceSize v, VkDeviceSize a) { return (v + a - 1) / a * a; }
+
+bool isGltf(const std::string& path) {
+    auto dot = path.rfind('.');
+    std::string ext = dot == std::string::npos ? "" : path.substr(dot);
+    for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return ext == ".gltf" || ext == ".glb";
+}
+
+VkSampleCountFlagBits sampleBits(std::uint32_t n) {
+    return n >= 8 ? VK_SAMPLE_COUNT_8_BIT : n >= 4 ? VK_SAMPLE_COUNT_4_BIT : n >= 2 ? VK_SAMPLE_COUNT_2_BIT
+                                                                                     : VK_SAMPLE_COUNT_1_BIT;
+}
+
+}  // namespace
+
+struct TurntableRenderer::Impl {
+    std::shared_ptr<const gpu::Device> device;
+    std::shared_ptr<gpu::TexturePool> pool;
+    std::unique_ptr<RenderPipelines> pipelines;
+    std::unique_ptr<TextureCache> textures;
+    std::vector<std::string> warnings;
+
+    // Scene state kept from setScene (meshes themselves only live on the GPU).
+    scene::UpAxis upAxis = scene::UpAxis::Y;
+    std::vector<scene::Camera> cameras;
+    std::vector<scene::Light> lights;
+    std::string sourcePath;
+    SceneSphere sphere;
+    std::map<int, GpuMesh> meshes;
+    std::vector<Draw> draws;
+    std::size_t materialCount = 0;  // scene materials + 1 default
+
+    VkDescriptorPool descriptorPool = VK_NULL_HANDLE;
+    VkDescriptorSet frameSet = VK_NULL_HANDLE, drawSet = VK_NULL_HANDLE, lightsSet = VK_NULL_HANDLE;
+    std::vector<VkDescriptorSet> materialSets;
+    std::unique_ptr<gpu::Buffer> frameUbo, lightsUbo, drawUbo, materialUbo;
+    VkDeviceSize drawStride = 0, materialStride = 0;
+
+    std::uint32_t targetWidth = 0, targetHeight = 0;
+    VkSampleCountFlagBits targetSamples = VK_SAMPLE_COUNT_1_BIT;
+    std::unique_ptr<Attachment> msaaColor, depth, resolved, shadowMap;
+    std::unique_ptr<gpu::Buffer> readback;
+
+    VkSampler shadowSampler = VK_NULL_HANDLE, iblSampler = VK_NULL_HANDLE, lutSampler = VK_NULL_HANDLE;
+    std::shared_ptr<const gpu::Texture> dummyCube;
+    EnvironmentPtr boundEnv;  // keep-alive with the consumer: the sets point at its textures
+    bool envWritten = false;
+    std::unique_ptr<gpu::GpuTimer> timer;
+
+    Impl(std::shared_ptr<const gpu::Device> d, std::shared_ptr<gpu::TexturePool> p)
+        : device(std::move(d)), pool(std::move(p)) {
+        pipelines = std::make_unique<RenderPipelines>(device);
+        textures = std::make_unique<TextureCache>(device, pool);
+        timer = std::make_unique<gpu::GpuTimer>(device, 4);
+        VkSamplerCreateInfo si{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+        si.magFilter = si.minFilter = VK_FILTER_LINEAR;
+        si.mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
+        si.addressModeU = si.addressModeV = si.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+        si.maxLod = VK_LOD_CLAMP_NONE;
+        VK_CHECK(vkCreateSampler(device->handle(), &si, nullptr, &iblSampler));
+        si.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+        si.maxLod = 0.0f;
+        VK_CHECK(vkCreateSampler(device->handle(), &si, nullptr, &lutSampler));
+        // Comparison sampler: each tap returns the bilinear-filtered fraction of lit texels.
+        si.compareEnable = VK_TRUE;
+        si.compareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
+        si.addressModeU = si.addressModeV = si.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_BORDER;
+        si.borderColor = VK_BORDER_COLOR_FLOAT_OPAQUE_WHITE;
+        VkFormatProperties fp;
+        vkGetPhysicalDeviceFormatProperties(device->physical(), kDepthFormat, &fp);
+        if (!(fp.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT))
+            si.magFilter = si.minFilter = VK_FILTER_NEAREST;
+        VK_CHECK(vkCreateSampler(device->handle(), &si, nullptr, &shadowSampler));
+
+        dummyCube = pool->allocCubemap(1, VK_FORMAT_R32G32B32A32_SFLOAT, 1,
+                                       VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT);
+        device->submitAndWait([&](VkCommandBuffer cmd) {
+            gpu::imageBarrier(cmd, *dummyCube, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
+            VkClearColorValue zero{};
+            VkImageSubresourceRange r{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 6};
+            vkCmdClearColorImage(cmd, dummyCube->image(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &zero, 1, &r);
+            gpu::imageBarrier(cmd, *dummyCube, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                              VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+        });
+    }
+
+    ~Impl() {
+        VkDevice d = device->handle();
+        if (descriptorPool) vkDestroyDescriptorPool(d, descriptorPool, nullptr);
+        for (VkSampler s : {shadowSampler, iblSampler, lutSampler}) vkDestroySampler(d, s, nullptr);
+    }
+
+    std::uint32_t supportedSamples(std::uint32_t requested) const {
+        VkImageFormatProperties cp{}, dp{};
+        VK_CHECK(vkGetPhysicalDeviceImageFormatProperties(device->physical(), kColorFormat, VK_IMAGE_TYPE_2D,
+                                                          VK_IMAGE_TILING_OPTIMAL,
+                                                          VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT, 0, &cp));
+        VK_CHECK(vkGetPhysicalDeviceImageFormatProperties(device->physical(), kDepthFormat, VK_IMAGE_TYPE_2D,
+                                                          VK_IMAGE_TILING_OPTIMAL,
+                                                          VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, 0, &dp));
+        VkSampleCountFlags ok = cp.sampleCounts & dp.sampleCounts & device->properties().limits.framebufferColorSampleCounts &
+                                device->properties().limits.framebufferDepthSampleCounts;
+        for (std::uint32_t n = std::max(1u, requested); n > 1; n /= 2)
+            if (ok & sampleBits(n)) return n;
+        return 1;
+    }
+
+    void setScene(const scene::Scene& scene, const RenderSettings& settings);
+    void writeEnvironment(const EnvironmentPtr& env);
+    void ensureTargets(const RenderSettings& settings);
+    RenderedFrame render(std::uint32_t index, const RenderSettings& settings, const EnvironmentPtr& env);
+    void recordShadowPass(VkCommandBuffer cmd, const glm::dmat4& lightViewProj, const glm::dmat4& objectSpin);
+    void recordMainPass(VkCommandBuffer cmd, const RenderSettings& settings, bool drawBackground,
+                        const glm::vec4& clear, const std::vector<std::size_t>& order);
+};
+
+// ---------------------------------------------------------------------------------------------
+// setScene: refine, upload, decode textures, build descriptor sets.
+
+void TurntableRenderer::Impl::setScene(const scene::Scene& scene, const RenderSettings& settings) {
+    if (descriptorPool) {
+        vkDestroyDescriptorPool(device->handle(), descriptorPool, nullptr);
+        descriptorPool = VK_NULL_HANDLE;
+    }
+    meshes.clear();
+    draws.clear();
+    materialSets.clear();
+    warnings.clear();
+    boundEnv.reset();
+    envWritten = false;
+    upAxis = scene.upAxis;
+    cameras = scene.cameras;
+    lights = scene.lights;
+    sourcePath = scene.sourcePath;
+    sphere = sceneSphere(scene);
+    chooseCamera(scene, settings, sphere);  // InputError now for a bad --camera, not at frame 0
+
+    // Materials: the scene's, then the default one (used by ranges with no binding).
+    std::vector<scene::Material> materials = scene.materials;
+    materials.push_back(scene::Material{});
+    materialCount = materials.size();
+    const int defaultMaterial = static_cast<int>(materials.size() - 1);
+    auto resolve = [&](int rangeMaterial, int instanceOverride) {
+        int m = rangeMaterial >= 0 ? rangeMaterial : instanceOverride;
+        return m >= 0 && m < defaultMaterial ? m : defaultMaterial;
+    };
+
+    // Which meshes are drawn, and whether any of their materials has a normal map.
+    std::map<int, bool> wantTangents;
+    for (const auto& inst : scene.instances) {
+        if (inst.mesh < 0 || inst.mesh >= int(scene.meshes.size())) continue;
+        const scene::Mesh& mesh = scene.meshes[inst.mesh];
+        bool normalMap = false;
+        auto check = [&](int rangeMaterial) {
+            normalMap |= materials[resolve(rangeMaterial, inst.materialOverride)].normalTexture.valid();
+        };
+        check(mesh.material);
+        for (const auto& s : mesh.subsets) check(s.material >= 0 ? s.material : mesh.material);
+        wantTangents[inst.mesh] = wantTangents[inst.mesh] || normalMap;
+    }
+    for (const auto& [index, tangents] : wantTangents) {
+        subdivide::RefineOptions opts;
+        opts.wantTangents = tangents;
+        opts.source = scene.sourcePath;
+        opts.warnings = &warnings;
+        scene::TriangleMesh tri = subdivide::refineMesh(scene.meshes[index], settings.complexity, opts);
+        if (tangents && tri.tangents.empty() && !tri.uvs.empty()) subdivide::computeTangents(tri);
+        if (tri.indices.empty()) continue;
+        meshes.emplace(index, uploadMesh(device, std::move(tri)));
+    }
+
+    const bool gltf = isGltf(scene.sourcePath);
+    for (const auto& inst : scene.instances) {
+        auto it = meshes.find(inst.mesh);
+        if (it == meshes.end()) continue;
+        const GpuMesh& gm = it->second;
+        for (std::uint32_t r = 0; r < gm.ranges.size(); ++r) {
+            if (gm.ranges[r].material == -2 || gm.ranges[r].indexCount == 0) continue;  // holes
+            Draw d;
+            d.mesh = inst.mesh;
+            d.range = r;
+            d.material = resolve(gm.ranges[r].material, inst.materialOverride);
+            d.world = inst.worldTransform;
+            const bool bound = d.material != defaultMaterial;
+            d.vertexColorMode = !gm.hasColors ? 0.0f : !bound ? 2.0f : gltf ? 1.0f : 0.0f;
+            d.doubleSided = gm.doubleSided || materials[d.material].doubleSided;
+            d.blended = materials[d.material].alphaMode == scene::AlphaMode::Blend;
+            draws.push_back(d);
+        }
+    }
+
+    // Uniform buffers.
+    const VkDeviceSize align = device->properties().limits.minUniformBufferOffsetAlignment;
+    drawStride = alignUp(sizeof(gl::DrawUniforms), align);
+    materialStride = alignUp(sizeof(gl::MaterialUniforms), align);
+    frameUbo = std::make_unique<gpu::Buffer>(device, sizeof(gl::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
+    lightsUbo = std::make_unique<gpu::Buffer>(device, sizeof(gl::LightUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
+    drawUbo = std::make_unique<gpu::Buffer>(device, drawStride * std::max<std::size_t>(1, draws.size()),
+                                            VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
+    materialUbo = std::make_unique<gpu::Buffer>(device, materialStride * materialCount, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
+
+    // Shadow map: cleared to the far plane so an unused map reads "lit".
+    std::uint32_t shadowSize = settings.shadowMapSize
+                                   ? settings.shadowMapSize
+                                   : std::clamp(2 * std::max(settings.width, settings.height), 512u, 2048u);
+    shadowMap = std::make_unique<Attachment>(device, shadowSize, shadowSize, kDepthFormat, VK_SAMPLE_COUNT_1_BIT,
+                                             VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT |
+                                                 VK_IMAGE_USAGE_TRANSFER_DST_BIT);
+    device->submitAndWait([&](VkCommandBuffer cmd) {
+        transition(cmd, shadowMap->image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                   VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
+        VkClearDepthStencilValue far{1.0f, 0};
+        VkImageSubresourceRange r{VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
+        vkCmdClearDepthStencilImage(cmd, shadowMap->image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &far, 1, &r);
+        transition(cmd, shadowMap->image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                   VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    });
+
+    // Descriptor sets: 3 shared, one material set per material.
+    const std::uint32_t nMat = static_cast<std::uint32_t>(materialCount);
+    std::array<VkDescriptorPoolSize, 3> sizes = {
+        VkDescriptorPoolSize{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2 + nMat},
+        VkDescriptorPoolSize{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1},
+        VkDescriptorPoolSize{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, nMat * (BINDING_BRDF_LUT + 1)}};
+    VkDescriptorPoolCreateInfo pi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    pi.maxSets = 3 + nMat;
+    pi.poolSizeCount = static_cast<std::uint32_t>(sizes.size());
+    pi.pPoolSizes = sizes.data();
+    VK_CHECK(vkCreateDescriptorPool(device->handle(), &pi, nullptr, &descriptorPool));
+    std::vector<VkDescriptorSetLayout> layouts = {pipelines->frameLayout, pipelines->drawLayout,
+                                                  pipelines->lightsLayout};
+    layouts.insert(layouts.end(), nMat, pipelines->materialLayout);
+    std::vector<VkDescriptorSet> sets(layouts.size());
+    VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    ai.descriptorPool = descriptorPool;
+    ai.descriptorSetCount = static_cast<std::uint32_t>(layouts.size());
+    ai.pSetLayouts = layouts.data();
+    VK_CHECK(vkAllocateDescriptorSets(device->handle(), &ai, sets.data()));
+    frameSet = sets[0], drawSet = sets[1], lightsSet = sets[2];
+    materialSets.assign(sets.begin() + 3, sets.end());
+
+    std::vector<VkDescriptorBufferInfo> bufferInfos;
+    bufferInfos.reserve(3 + nMat);
+    std::vector<VkDescriptorImageInfo> imageInfos;
+    imageInfos.reserve(nMat * 7);
+    std::vector<VkWriteDescriptorSet> writes;
+    auto writeBuffer = [&](VkDescriptorSet set, std::uint32_t binding, VkDescriptorType type, VkBuffer b,
+                           VkDeviceSize offset, VkDeviceSize range) {
+        bufferInfos.push_back({b, offset, range});
+        VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        w.dstSet = set, w.dstBinding = binding, w.descriptorCount = 1, w.descriptorType = type;
+        w.pBufferInfo = &bufferInfos.back();
+        writes.push_back(w);
+    };
+    auto writeImage = [&](VkDescriptorSet set, std::uint32_t binding, VkImageView view, VkSampler sampler) {
+        imageInfos.push_back({sampler, view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
+        VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        w.dstSet = set, w.dstBinding = binding, w.descriptorCount = 1;
+        w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+        w.pImageInfo = &imageInfos.back();
+        writes.push_back(w);
+    };
+    writeBuffer(frameSet, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, frameUbo->handle(), 0, sizeof(gl::FrameUniforms));
+    writeBuffer(drawSet, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, drawUbo->handle(), 0, sizeof(gl::DrawUniforms));
+    writeBuffer(lightsSet, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, lightsUbo->handle(), 0, sizeof(gl::LightUniforms));
+    GpuTexture white = textures->white();
+    for (std::uint32_t m = 0; m < nMat; ++m) {
+        const bool used = std::any_of(draws.begin(), draws.end(), [&](const Draw& d) { return d.material == int(m); });
+        auto refs = materialTextureRefs(materials[m]);
+        int present = 0;
+        for (int slot = 0; slot < RENDER_TEXTURE_COUNT; ++slot) {
+            const GpuTexture* t = used ? textures->get(*refs[slot], warnings) : nullptr;
+            if (t) present |= 1 << slot;
+            writeImage(materialSets[m], slot, t ? t->texture->view() : white.texture->view(),
+                       t ? t->sampler : white.sampler);
+        }
+        gl::MaterialUniforms mu = materialUniforms(materials[m], present);
+        std::memcpy(static_cast<std::uint8_t*>(materialUbo->mapped()) + m * materialStride, &mu, sizeof(mu));
+        writeImage(materialSets[m], BINDING_SHADOW_MAP, shadowMap->view, shadowSampler);
+        writeBuffer(materialSets[m], BINDING_MATERIAL, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, materialUbo->handle(),
+                    m * materialStride, sizeof(gl::MaterialUniforms));
+    }
+    vkUpdateDescriptorSets(device->handle(), static_cast<std::uint32_t>(writes.size()), writes.data(), 0, nullptr);
+    writeEnvironment(nullptr);
+}
+
+void TurntableRenderer::Impl::writeEnvironment(const EnvironmentPtr& env) {
+    if (envWritten && env == boundEnv) return;
+    VkImageView cube = env ? env->env_cube->view() : dummyCube->view();
+    VkImageView irr = env ? env->irradiance->view() : dummyCube->view();
+    VkImageView pre = env ? env->prefiltered->view() : dummyCube->view();
+    VkImageView lut = env ? env->brdf_lut->view() : textures->white().texture->view();
+    std::vector<VkDescriptorImageInfo> infos;
+    infos.reserve(materialSets.size() * 4);
+    std::vector<VkWriteDescriptorSet> writes;
+    for (VkDescriptorSet set : materialSets) {
+        std::pair<std::uint32_t, VkImageView> bindings[] = {
+            {BINDING_ENV_CUBE, cube}, {BINDING_IRRADIANCE, irr}, {BINDING_PREFILTERED, pre}, {BINDING_BRDF_LUT, lut}};
+        for (auto [b, view] : bindings) {
+            infos.push_back({b == BINDING_BRDF_LUT ? lutSampler : iblSampler, view,
+                             VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
+            VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+            w.dstSet = set, w.dstBinding = b, w.descriptorCount = 1;
+            w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+            w.pImageInfo = &infos.back();
+            writes.push_back(w);
+        }
+    }
+    vkUpdateDescriptorSets(device->handle(), static_cast<std::uint32_t>(writes.size()), writes.data(), 0, nullptr);
+    boundEnv = env;
+    envWritten = true;
+}
+
+void TurntableRenderer::Impl::ensureTargets(const RenderSettings& s) {
+    VkSampleCountFlagBits samples = sampleBits(supportedSamples(s.msaa));
+    pipelines->ensureSamples(samples);
+    if (resolved && targetWidth == s.width && targetHeight == s.height && targetSamples == samples) return;
+    msaaColor.reset();
+    depth.reset();
+    resolved.reset();
+    targetWidth = s.width, targetHeight = s.height, targetSamples = samples;
+    resolved = std::make_unique<Attachment>(device, s.width, s.height, kColorFormat, VK_SAMPLE_COUNT_1_BIT,
+                                            VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
+    if (samples != VK_SAMPLE_COUNT_1_BIT)
+        msaaColor = std::make_unique<Attachment>(device, s.width, s.height, kColorFormat, samples,
+                                                 VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
+                                                     VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT);
+    depth = std::make_unique<Attachment>(device, s.width, s.height, kDepthFormat, samples,
+                                         VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT);
+    readback = std::make_unique<gpu::Buffer>(device, VkDeviceSize(s.width) * s.height * 16,
+                                             VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Frames.
+
+void TurntableRenderer::Impl::recordShadowPass(VkCommandBuffer cmd, const glm::dmat4& lightViewProj,
+                                               const glm::dmat4& objectSpin) {
+    transition(cmd, shadowMap->image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+               VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
+    VkRenderingAttachmentInfo da{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    da.imageView = shadowMap->view;
+    da.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    da.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    da.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    da.clearValue.depthStencil = {1.0f, 0};
+    VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    ri.renderArea = {{0, 0}, {shadowMap->width, shadowMap->height}};
+    ri.layerCount = 1;
+    ri.pDepthAttachment = &da;
+    vkCmdBeginRendering(cmd, &ri);
+    VkViewport vp{0, 0, float(shadowMap->width), float(shadowMap->height), 0.0f, 1.0f};
+    VkRect2D sc{{0, 0}, {shadowMap->width, shadowMap->height}};
+    vkCmdSetViewport(cmd, 0, 1, &vp);
+    vkCmdSetScissor(cmd, 0, 1, &sc);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines->shadow);
+    for (const Draw& d : draws) {
+        if (d.blended) continue;  // blended surfaces let light through (no coverage in the map)
+        const GpuMesh& gm = meshes.at(d.mesh);
+        gl::ShadowPush push{glm::mat4(lightViewProj * objectSpin * d.world)};
+        vkCmdPushConstants(cmd, pipelines->shadowLayout, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(push), &push);
+        VkDeviceSize zero = 0;
+        VkBuffer vb = gm.positions->handle();
+        vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &zero);
+        vkCmdBindIndexBuffer(cmd, gm.indices->handle(), 0, VK_INDEX_TYPE_UINT32);
+        const auto& r = gm.ranges[d.range];
+        vkCmdDrawIndexed(cmd, r.indexCount, 1, r.firstIndex, 0, 0);
+    }
+    vkCmdEndRendering(cmd);
+    transition(cmd, shadowMap->image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+               VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+}
+
+void TurntableRenderer::Impl::recordMainPass(VkCommandBuffer cmd, const RenderSettings& s, bool drawBackground,
+                                             const glm::vec4& clear, const std::vector<std::size_t>& order) {
+    const bool msaa = msaaColor != nullptr;
+    if (msaa)
+        transition(cmd, msaaColor->image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                   VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+    transition(cmd, resolved->image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+               VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+    transition(cmd, depth->image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+               VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
+    VkRenderingAttachmentInfo ca{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    ca.imageView = msaa ? msaaColor->view : resolved->view;
+    ca.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    ca.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    ca.storeOp = msaa ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE;
+    ca.clearValue.color = {{clear.r, clear.g, clear.b, clear.a}};
+    if (msaa) {
+        ca.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
+        ca.resolveImageView = resolved->view;
+        ca.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    }
+    VkRenderingAttachmentInfo da{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    da.imageView = depth->view;
+    da.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    da.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    da.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    da.clearValue.depthStencil = {1.0f, 0};
+    VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    ri.renderArea = {{0, 0}, {s.width, s.height}};
+    ri.layerCount = 1;
+    ri.colorAttachmentCount = 1;
+    ri.pColorAttachments = &ca;
+    ri.pDepthAttachment = &da;
+    vkCmdBeginRendering(cmd, &ri);
+    // Negative height: GL-style projection, counter-clockwise front faces, row 0 at the top.
+    VkViewport vp{0, float(s.height), float(s.width), -float(s.height), 0.0f, 1.0f};
+    VkRect2D sc{{0, 0}, {s.width, s.height}};
+    vkCmdSetViewport(cmd, 0, 1, &vp);
+    vkCmdSetScissor(cmd, 0, 1, &sc);
+    VkPipelineLayout layout = pipelines->pbrLayout;
+    std::uint32_t zeroOffset = 0;
+    VkDescriptorSet shared[3] = {frameSet, drawSet, lightsSet};
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 3, shared, 1, &zeroOffset);
+    if (drawBackground) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines->background);
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 3, 1, &materialSets.back(), 0, nullptr);
+        vkCmdDraw(cmd, 3, 1, 0, 0);
+    }
+    VkPipeline current = VK_NULL_HANDLE;
+    for (std::size_t i : order) {
+        const Draw& d = draws[i];
+        VkPipeline p = d.blended ? pipelines->blend : pipelines->opaque;
+        if (p != current) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, current = p);
+        const GpuMesh& gm = meshes.at(d.mesh);
+        const bool mirrored = glm::determinant(glm::dmat3(d.world)) < 0.0;
+        vkCmdSetCullMode(cmd, d.doubleSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
+        // A mirroring transform reverses the winding of every triangle.
+        vkCmdSetFrontFace(cmd, mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
+        std::uint32_t offset = static_cast<std::uint32_t>(i * drawStride);
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 1, 1, &drawSet, 1, &offset);
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 3, 1, &materialSets[d.material], 0,
+                                nullptr);
+        VkBuffer vbs[2] = {gm.positions->handle(), gm.attributes->handle()};
+        VkDeviceSize offs[2] = {0, 0};
+        vkCmdBindVertexBuffers(cmd, 0, 2, vbs, offs);
+        vkCmdBindIndexBuffer(cmd, gm.indices->handle(), 0, VK_INDEX_TYPE_UINT32);
+        const auto& r = gm.ranges[d.range];
+        vkCmdDrawIndexed(cmd, r.indexCount, 1, r.firstIndex, 0, 0);
+    }
+    vkCmdEndRendering(cmd);
+}
+
+RenderedFrame TurntableRenderer::Impl::render(std::uint32_t index, const RenderSettings& s, const EnvironmentPtr& env) {
+    auto wallStart = std::chrono::steady_clock::now();
+    if (!frameUbo) throw std::logic_error("TurntableRenderer::renderFrame before setScene");
+    if (s.width == 0 || s.height == 0) throw InputError("--size", "the image size must be positive");
+    ensureTargets(s);
+    writeEnvironment(env);
+
+    // The turntable: one angle, applied to whichever of camera, object or environment spins.
+    const glm::dvec3 up = upVector(upAxis);
+    const double degrees = turntableDegrees(index, s.frames);
+    scene::Scene camScene;
+    camScene.upAxis = upAxis;
+    camScene.cameras = cameras;
+    camScene.sourcePath = sourcePath;
+    const BaseCamera base = chooseCamera(camScene, s, sphere);
+    const double aspect = double(s.width) / double(s.height);
+    const ViewSetup view =
+        frameView(base, sphere, up, s.spin == RenderSettings::Spin::Camera ? degrees : 0.0, aspect);
+    const glm::dmat4 objectSpin =
+        s.spin == RenderSettings::Spin::Object ? spinAbout(up, sphere.center, degrees) : glm::dmat4(1.0);
+    glm::dmat3 envToWorld = glm::dmat3(s.environmentRotation);
+    if (s.spin == RenderSettings::Spin::Environment) envToWorld = glm::dmat3(spinAbout(up, glm::dvec3(0), degrees)) * envToWorld;
+
+    LightSetup lightSetup = buildLights(lights, s, keyLightDirection(base, up));
+    const bool shadowPass = lightSetup.shadowedDirection.has_value() && !draws.empty();
+    const glm::dmat4 lightViewProj =
+        shadowPass ? shadowViewProj(*lightSetup.shadowedDirection, sphere, up) : glm::dmat4(1.0);
+
+    gl::FrameUniforms f{};
+    const glm::dmat4 viewProj = view.proj * view.view;
+    f.viewProj = glm::mat4(viewProj);
+    f.invViewProj = glm::mat4(glm::inverse(viewProj));
+    f.shadowViewProj = glm::mat4(lightViewProj);
+    f.envFromWorld = glm::mat4(glm::mat3(glm::transpose(envToWorld)));
+    f.cameraPos = glm::vec4(glm::vec3(view.eye), 1.0f);
+    f.ambient = glm::vec4(s.ambient, 0.0f);
+    f.envScale = glm::vec4(s.environmentTint * (env ? env->intensity : 1.0f), 0.0f);
+    const int bgMode = s.background == RenderSettings::Background::Transparent ? BACKGROUND_TRANSPARENT
+                       : s.background == RenderSettings::Background::Color || !env ? BACKGROUND_COLOR
+                                                                                   : BACKGROUND_ENVIRONMENT;
+    f.ibl = glm::vec4(env ? 1.0f : 0.0f, env ? float(env->prefiltered_mip_count) : 1.0f, shadowPass ? 1.0f : 0.0f,
+                      float(bgMode));
+    const float texelWorld = float(2.0 * sphere.radius * 1.02 / shadowMap->width);
+    f.shadow = glm::vec4(1.0f / float(shadowMap->width), 0.0005f, 1.5f * texelWorld, 1.0f);
+    f.backgroundColor = glm::vec4(s.backgroundColor, 1.0f);
+    std::memcpy(frameUbo->mapped(), &f, sizeof(f));
+    std::memcpy(lightsUbo->mapped(), &lightSetup.uniforms, sizeof(lightSetup.uniforms));
+
+    // Per-draw data, and the order: opaque first, then blended surfaces far to near.
+    std::vector<std::size_t> order;
+    std::vector<std::pair<double, std::size_t>> blended;
+    for (std::size_t i = 0; i < draws.size(); ++i) {
+        const Draw& d = draws[i];
+        glm::dmat4 model = objectSpin * d.world;
+        gl::DrawUniforms du{};
+        du.model = glm::mat4(model);
+        du.normalMatrix = glm::mat4(glm::mat3(glm::transpose(glm::inverse(glm::dmat3(model)))));
+        du.flags = glm::vec4(d.vertexColorMode, d.doubleSided ? 1.0f : 0.0f, 0.0f, 0.0f);
+        std::memcpy(static_cast<std::uint8_t*>(drawUbo->mapped()) + i * drawStride, &du, sizeof(du));
+        if (!d.blended) {
+            order.push_back(i);
+        } else {
+            glm::dvec3 c(model * glm::dvec4(meshes.at(d.mesh).center, 1.0));
+            blended.push_back({-(view.view * glm::dvec4(c, 1.0)).z, i});
+        }
+    }
+    std::stable_sort(blended.begin(), blended.end(), [](auto& a, auto& b) { return a.first > b.first; });
+    for (auto& b : blended) order.push_back(b.second);
+
+    glm::vec4 clear = bgMode == BACKGROUND_TRANSPARENT ? glm::vec4(0.0f)
+                      : bgMode == BACKGROUND_COLOR      ? glm::vec4(s.backgroundColor, 1.0f)
+                                                        : glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    device->submitAndWait([&](VkCommandBuffer cmd) {
+        timer->reset(cmd);
+        timer->begin(cmd, "frame");
+        if (shadowPass) recordShadowPass(cmd, lightViewProj, objectSpin);
+        recordMainPass(cmd, s, bgMode == BACKGROUND_ENVIRONMENT, clear, order);
+        transition(cmd, resolved->image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                   VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
+        VkBufferImageCopy region{};
+        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+        region.imageExtent = {s.width, s.height, 1};
+        vkCmdCopyImageToBuffer(cmd, resolved->image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback->handle(), 1,
+                               &region);
+        timer->end(cmd);
+    });
+
+    RenderedFrame out;
+    out.index = index;
+    out.width = s.width;
+    out.height = s.height;
+    const std::size_t pixels = std::size_t(s.width) * s.height;
+    const float* src = static_cast<const float*>(readback->mapped());
+    out.linearRgba.assign(src, src + pixels * 4);
+    out.srgba8.resize(pixels * 4);
+    displayEncode(out.linearRgba.data(), pixels, s.tonemap, s.exposure, out.srgba8.data());
+    for (const auto& [name, ms] : timer->results()) out.gpuMs += ms;
+    out.wallMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wallStart).count();
+    return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+TurntableRenderer::TurntableRenderer(std::shared_ptr<const gpu::Device> device, std::shared_ptr<gpu::TexturePool> pool)
+    : impl_(std::make_unique<Impl>(std::move(device), std::move(pool))) {}
+
+TurntableRenderer::~TurntableRenderer() = default;
+
+void TurntableRenderer::setScene(const scene::Scene& scene, const RenderSettings& settings) {
+    impl_->setScene(scene, settings);
+}
+
+RenderedFrame TurntableRenderer::renderFrame(std::uint32_t index, const RenderSettings& settings,
+                                             const EnvironmentPtr& env) {
+    return impl_->render(index, settings, env);
+}
+
+const std::vector<std::string>& TurntableRenderer::warnings() const { return impl_->warnings; }
+
+std::vector<std::uint32_t> TurntableRenderer::pipelineLayoutSetCounts() const {
+    return impl_->pipelines->layoutSetCounts();
+}
+
+std::uint32_t TurntableRenderer::effectiveMsaa(std::uint32_t requested) const {
+    return impl_->supportedSamples(requested);
+}
+
+}  // namespace heliograph::render
