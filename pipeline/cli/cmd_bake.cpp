@@ -5,6 +5,7 @@
 #include "pipeline/core/error.h"
 #include "pipeline/core/hash.h"
 #include "stages/bake/bake_products.h"
+#include "stages/bake/error_estimate.h"
 #include "stages/bake/baker.h"
 #include "stages/bake/lut_cache.h"
 #include "stages/bake/sky_params.h"
@@ -29,6 +30,7 @@ struct BakeArgs {
     std::string cache;
     bool exr = false;
     bool json = false;
+    bool noErrorEstimate = false;
     bake::BakeSettings s;
     GpuOptions gpu;
 };
@@ -64,6 +66,8 @@ Command registerBake(CLI::App& app) {
     auto* rot = cmd->add_option("--rotate", a->s.rotateDegrees, "rotate the environment about the up axis, degrees");
     cmd->add_flag("--exr", a->exr, "also write lat-long EXR images of each product");
     cmd->add_flag("--json", a->json, "print the manifest (environment.json) to stdout");
+    cmd->add_flag("--no-error-estimate", a->noErrorEstimate,
+                  "skip measuring the products against an fp64 reference (saves ~0.1 s)");
     cmd->add_option("--cache", a->cache, "cache directory for the BRDF LUT (default $XDG_CACHE_HOME/heliograph)");
     addGpuOptions(*cmd, a->gpu);
 
@@ -137,6 +141,15 @@ Command registerBake(CLI::App& app) {
             info.height = 2 * result.plan.cubeSize;
         }
         nlohmann::json extra = {{"brdf_lut_cache", {{"key", lut.key}, {"hit", lut.fromCache}, {"file", lut.file.string()}}}};
+        if (!a->noErrorEstimate) {
+            auto start = std::chrono::steady_clock::now();
+            bake::HostTexture src = baker.readback(*result.source);
+            bake::reference::LatLong ll{src.width, src.height, std::move(src.levels[0])};
+            auto errors = bake::estimateErrors(baker, result, s, ll);
+            extra["error_estimate"] = bake::errorsJson(errors, 512);
+            extra["error_estimate"]["wall_ms"] =
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        }
         nlohmann::json manifest =
             bake::writeBakeProducts(a->output, baker, result, s, info, {a->exr}, extra);
         double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
@@ -149,7 +162,13 @@ Command registerBake(CLI::App& app) {
                                      result.plan.cubeSize, result.plan.prefilteredMips,
                                      lut.fromCache ? "from cache" : "baked");
             for (const auto& p : result.passes)
-                std::cout << fmt::format("  {:<20} gpu {:8.1f} ms   wall {:8.1f} ms\n", p.name, p.gpuMs, p.wallMs);
+                std::cout << fmt::format("  {:<24} gpu {:8.1f} ms   wall {:8.1f} ms\n", p.name, p.gpuMs, p.wallMs);
+            if (manifest.contains("error_estimate"))
+                for (const auto& e : manifest["error_estimate"]["products"])
+                    std::cout << fmt::format("  error {:<12} mip {} (r {:.2f})  mean {:.2f}%  max {:.2f}%\n",
+                                             e["product"].get<std::string>(), e["mip"].get<int>(),
+                                             e["roughness"].get<double>(), 100 * e["mean_relative"].get<double>(),
+                                             100 * e["max_relative"].get<double>());
         }
         if (device->validationErrors()) {
             std::fprintf(stderr, "heliograph: %llu Vulkan validation errors\n",

@@ -134,6 +134,7 @@ BakeResult Baker::bakeTexture(std::shared_ptr<const gpu::Texture> equirect, cons
                               std::shared_ptr<const gpu::Texture> brdfLut, const std::string& sourceName) {
     const std::uint32_t srcW = equirect->desc().width, srcH = equirect->desc().height;
     BakeResult result;
+    result.source = equirect;
     BakePlan& plan = result.plan;
     plan = planBake(settings, srcW, srcH);
     // The source is already resident; the rest of the plan must still fit.

@@ -30,6 +30,7 @@ struct BakeResult {
     EnvironmentPtr environment;
     BakePlan plan;
     std::vector<PassTiming> passes;
+    std::shared_ptr<const gpu::Texture> source;  // the lat-long baked (2D RGBA32F), for error estimates
     std::uint32_t brightTexels = 0;     // texels summed exactly in the sampled mips
     double brightEnergyFraction = 0.0;  // the share of the environment's power they carry
 };

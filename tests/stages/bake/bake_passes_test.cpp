@@ -2,7 +2,7 @@
 // and the cube's byte-for-byte determinism.
 #include "stages/bake/cube_math.h"
 #include "stages/bake/host_cube.h"
-#include "tests/stages/bake/reference.h"
+#include "stages/bake/reference.h"
 #include "tests/support/gpu_fixture.h"
 
 #include <cmath>
@@ -10,6 +10,8 @@
 
 namespace heliograph::test {
 namespace {
+
+using namespace bake::reference;
 
 using bake::BakeSettings;
 

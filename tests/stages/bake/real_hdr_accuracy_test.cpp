@@ -3,7 +3,7 @@
 // and max relative error; skipped when ../shared/assets is absent.
 #include "formats/image/latlong_loader.h"
 #include "stages/bake/cube_math.h"
-#include "tests/stages/bake/reference.h"
+#include "stages/bake/reference.h"
 #include "tests/support/gpu_fixture.h"
 #include "tests/support/test_paths.h"
 
@@ -14,6 +14,8 @@
 
 namespace heliograph::test {
 namespace {
+
+using namespace bake::reference;
 
 struct ErrorStats {
     double mean = 0, max = 0;
@@ -29,10 +31,7 @@ ErrorStats compare(const bake::HostTexture& cube, std::uint32_t mip, std::uint32
         std::uint32_t face = i % 6, x = rng() % size, y = rng() % size;
         glm::dvec3 n = bake::cubeDirection(face, (x + 0.5) / size, (y + 0.5) / size);
         const float* p = cube.texel(mip, face, x, y);
-        glm::dvec3 want = reference(n);
-        // Relative to the texel's luminance-ish magnitude: channels near zero would otherwise dominate.
-        double scale = std::max({want.r, want.g, want.b, 1e-6});
-        double err = std::max({std::abs(p[0] - want.r), std::abs(p[1] - want.g), std::abs(p[2] - want.b)}) / scale;
+        double err = relativeError({p[0], p[1], p[2]}, reference(n));
         e.mean += err / count;
         e.max = std::max(e.max, err);
     }

@@ -1,11 +1,12 @@
-#include "tests/stages/bake/reference.h"
+#include "stages/bake/reference.h"
 
 #include "stages/bake/cube_math.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
-namespace heliograph::test {
+namespace heliograph::bake::reference {
 
 LatLong constantLatLong(std::uint32_t width, glm::vec3 v) {
     LatLong l{width, width / 2, {}};
@@ -28,7 +29,7 @@ LatLong sunLatLong(std::uint32_t width, glm::dvec3 dir, double radiusDeg, double
             int inside = 0;
             for (int j = 0; j < 8; ++j)
                 for (int i = 0; i < 8; ++i) {
-                    glm::dvec3 d = bake::latLongToDirection((x + (i + 0.5) / 8) / l.width, (y + (j + 0.5) / 8) / l.height);
+                    glm::dvec3 d = latLongToDirection((x + (i + 0.5) / 8) / l.width, (y + (j + 0.5) / 8) / l.height);
                     inside += glm::dot(d, dir) >= cosR;
                 }
             if (inside) {
@@ -48,7 +49,7 @@ SourceIntegrator::SourceIntegrator(const LatLong& src) : src_(src) {
         omega_[y] = 2.0 * std::numbers::pi / src.width * (std::cos(t0) - std::cos(t1));
         for (std::uint32_t x = 0; x < src.width; ++x)
             dirs_[std::size_t(y) * src.width + x] =
-                bake::latLongToDirection((x + 0.5) / src.width, (y + 0.5) / src.height);
+                latLongToDirection((x + 0.5) / src.width, (y + 0.5) / src.height);
     }
 }
 
@@ -82,10 +83,33 @@ glm::dvec3 SourceIntegrator::prefiltered(const glm::dvec3& n, double roughness) 
     return sum / wsum;
 }
 
-double relativeError(const glm::dvec3& got, const glm::dvec3& want, double floor) {
-    double e = 0;
-    for (int c = 0; c < 3; ++c) e = std::max(e, std::abs(got[c] - want[c]) / std::max(std::abs(want[c]), floor));
-    return e;
+LatLong downsample(const LatLong& src, std::uint32_t f) {
+    LatLong out{src.width / f, src.height / f, {}};
+    out.rgba.assign(std::size_t(out.width) * out.height * 4, 0.0f);
+    for (std::uint32_t y = 0; y < out.height; ++y) {
+        // Weight each source row by its solid angle so the band's power is kept.
+        double wsum = 0;
+        std::vector<double> w(f);
+        for (std::uint32_t j = 0; j < f; ++j) {
+            double t0 = std::numbers::pi * (y * f + j) / src.height, t1 = std::numbers::pi * (y * f + j + 1) / src.height;
+            w[j] = std::cos(t0) - std::cos(t1);
+            wsum += w[j];
+        }
+        for (std::uint32_t x = 0; x < out.width; ++x) {
+            glm::dvec3 sum(0.0);
+            for (std::uint32_t j = 0; j < f; ++j)
+                for (std::uint32_t i = 0; i < f; ++i) sum += src.at(x * f + i, y * f + j) * w[j];
+            sum /= wsum * f;
+            float* p = &out.rgba[(std::size_t(y) * out.width + x) * 4];
+            p[0] = float(sum.r), p[1] = float(sum.g), p[2] = float(sum.b), p[3] = 1.0f;
+        }
+    }
+    return out;
 }
 
-}  // namespace heliograph::test
+double relativeError(const glm::dvec3& got, const glm::dvec3& want, double floor) {
+    double scale = std::max({want.r, want.g, want.b, floor});
+    return std::max({std::abs(got.r - want.r), std::abs(got.g - want.g), std::abs(got.b - want.b)}) / scale;
+}
+
+}  // namespace heliograph::bake::reference

@@ -1,6 +1,7 @@
 // Independent double-precision references for the bake: brute-force integration over every
 // pixel of the lat-long source, each weighted by its exact solid angle. They share nothing with
-// the GPU code but the lat-long convention (stages/bake/cube_math.h) and the GGX formula.
+// the GPU code but the lat-long convention (stages/bake/cube_math.h) and the GGX formula. Tests,
+// `heliograph report` and the error estimate in environment.json all measure against these.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -8,7 +9,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace heliograph::test {
+namespace heliograph::bake::reference {
 
 struct LatLong {
     std::uint32_t width = 0, height = 0;
@@ -38,7 +39,12 @@ private:
     std::vector<double> omega_;
 };
 
-// Relative error |a - b| / max(|b|, floor) per channel, maximum over channels.
+// Box-downsamples a lat-long by an integer factor (power-preserving per row band), for cheaper
+// references where the lobe is much wider than a pixel.
+LatLong downsample(const LatLong& src, std::uint32_t factor);
+
+// Relative error of a texel: max over channels of |got - want|, divided by the largest channel of
+// `want` (channels near zero would otherwise dominate).
 double relativeError(const glm::dvec3& got, const glm::dvec3& want, double floor = 1e-6);
 
-}  // namespace heliograph::test
+}  // namespace heliograph::bake::reference
