@@ -1,3 +1,4 @@
 # Tests of stages/: one subdirectory per stage library, mirroring the source tree.
 add_subdirectory(subdivide)
 add_subdirectory(bake)
+add_subdirectory(render)
