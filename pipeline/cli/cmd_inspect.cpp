@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include <iostream>
+#include <sstream>
 
 namespace heliograph::cli {
 namespace {
@@ -77,8 +78,13 @@ Command registerInspect(CLI::App& app) {
             auto stage = usd::Stage::open(a->file, so);
             scene::Scene s = usd::importStage(*stage);
             if (!a->json) {
-                usd::printInspect(a->file, so, false, std::cout);
-                printSceneText(import::describeScene(s, level), std::cout);
+                // Describe (and refine) everything before printing anything: a mesh refine can
+                // still refuse the file, and a refusal must not follow half a report on stdout.
+                nlohmann::json described = import::describeScene(s, level);
+                std::ostringstream text;
+                usd::printInspect(a->file, so, false, text);
+                printSceneText(described, text);
+                std::cout << text.str();
                 return 0;
             }
             out["stage"] = usd::describeStage(*stage);
