@@ -68,9 +68,9 @@ struct Stage::Impl {
                              outsideRootMessage(authored, resolved, s.resolver_.root()));
         auto it = s.layers_.find(resolved);
         if (it != s.layers_.end()) return it->second;
-        std::string pkg, member;
-        bool isMember = splitPackagePath(resolved, pkg, member);
-        if (!s.resolver_.exists(resolved) && !(isMember && s.resolver_.exists(pkg))) {
+        // A package member must exist in its package too, else the error would name only the
+        // missing member ("cannot read layer") instead of the arc that asked for it.
+        if (!s.resolver_.exists(resolved)) {
             if (!anchor) throw InputError(resolved, "cannot open layer: file not found");
             throw InputError(SourceLocation{anchor->path, at.line, at.column},
                              fmt::format("cannot open layer @{}@ (resolved to {})", authored, resolved));
