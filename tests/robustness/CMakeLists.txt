@@ -7,3 +7,7 @@ add_dependencies(heliograph_robustness_support heliograph)
 
 heliograph_test(heliograph_bad_image_tests SOURCES bad_images_test.cpp
   LIBS heliograph_robustness_support LABELS unit)
+heliograph_test(heliograph_bad_usd_tests SOURCES bad_usd_test.cpp
+  LIBS heliograph_robustness_support LABELS unit)
+heliograph_test(heliograph_asset_root_tests SOURCES asset_root_test.cpp
+  LIBS heliograph_robustness_support LABELS unit)

@@ -159,6 +159,8 @@ std::vector<BadImage> badImages() {
     return v;
 }
 
+void PrintTo(const BadImage& b, std::ostream* os) { *os << b.name; }
+
 class BadImageTest : public ::testing::TestWithParam<BadImage> {};
 
 TEST_P(BadImageTest, BakeRefusesWithOneLine) {

@@ -51,6 +51,14 @@ Diagnostic expectRefusal(const RunResult& r, const fs::path& file, Location loca
     }
     d.file = name;
     std::size_t at = name.size();
+    // A package member: "pkg.usdz[inner/layer.usda]" names the package too.
+    if (at < rest.size() && rest[at] == '[') {
+        std::size_t close = rest.find(']', at);
+        if (close != std::string::npos) {
+            d.file = rest.substr(0, close + 1);
+            at = close + 1;
+        }
+    }
     int l = 0, c = 0;
     std::size_t save = at;
     if (readNumber(rest, at, l) && readNumber(rest, at, c)) {
