@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <chrono>
 #include <map>
+#include <optional>
 
 namespace heliograph::render {
 
@@ -87,6 +88,9 @@ struct TurntableRenderer::Impl {
     EnvironmentPtr boundEnv;  // keep-alive with the consumer: the sets point at its textures
     bool envWritten = false;
     std::unique_ptr<gpu::GpuTimer> timer;
+    // What the shadow map holds: re-rendering it is skipped while light and object stay put
+    // (camera and environment spins), which halves the geometry work per frame on lavapipe.
+    std::optional<std::pair<glm::dmat4, glm::dmat4>> shadowContents;
 
     Impl(std::shared_ptr<const gpu::Device> d, std::shared_ptr<gpu::TexturePool> p)
         : device(std::move(d)), pool(std::move(p)) {
@@ -169,6 +173,7 @@ void TurntableRenderer::Impl::setScene(const scene::Scene& scene, const RenderSe
     warnings.clear();
     boundEnv.reset();
     envWritten = false;
+    shadowContents.reset();
     upAxis = scene.upAxis;
     cameras = scene.cameras;
     lights = scene.lights;
@@ -229,6 +234,8 @@ void TurntableRenderer::Impl::setScene(const scene::Scene& scene, const RenderSe
             draws.push_back(d);
         }
     }
+
+    for (auto& w : buildLights(lights, settings, glm::dvec3(0, 1, 0)).warnings) warnings.push_back(w);
 
     // Uniform buffers.
     const VkDeviceSize align = device->properties().limits.minUniformBufferOffsetAlignment;
@@ -559,7 +566,10 @@ RenderedFrame TurntableRenderer::Impl::render(std::uint32_t index, const RenderS
     device->submitAndWait([&](VkCommandBuffer cmd) {
         timer->reset(cmd);
         timer->begin(cmd, "frame");
-        if (shadowPass) recordShadowPass(cmd, lightViewProj, objectSpin);
+        if (shadowPass && shadowContents != std::make_pair(lightViewProj, objectSpin)) {
+            recordShadowPass(cmd, lightViewProj, objectSpin);
+            shadowContents = std::make_pair(lightViewProj, objectSpin);
+        }
         recordMainPass(cmd, s, bgMode == BACKGROUND_ENVIRONMENT, clear, order);
         transition(cmd, resolved->image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                    VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);

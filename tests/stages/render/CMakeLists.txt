@@ -2,3 +2,8 @@ heliograph_test(heliograph_render_tests
   SOURCES render_test.cpp test_scenes.cpp
   LIBS heliograph_gpu_test_support heliograph_render heliograph_bake heliograph_image
   LABELS gpu)
+
+# Not a test: times the issue's 36-frame 1024^2 turntable of a subdivided torus (benchmarks
+# measure, tests assert behaviour).
+add_executable(render_bench render_bench.cpp test_scenes.cpp)
+target_link_libraries(render_bench PRIVATE heliograph_render heliograph_bake heliograph_image fmt::fmt)

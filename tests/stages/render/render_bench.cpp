@@ -1,0 +1,101 @@
+// Not a test: times the turntable benchmark in one process, the way `heliograph render`
+// runs it (device, SkyLight bake, refinement and upload, N frames each tone mapped and written as
+// PNG), on a generated 96 x 48-quad Catmull-Clark torus cage (4608 quads; --complexity
+// veryhigh = level 3 = 589,824 triangles). Prints one JSON line: phase times, median frame GPU
+// time, peak RSS and the machine's load average (the machine is shared).
+//   render_bench [--frames 36] [--size 1024] [--msaa 4] [--level 3] [--out DIR] [--no-env]
+#include "formats/image/image_writers.h"
+#include "stages/bake/baker.h"
+#include "stages/bake/lut_cache.h"
+#include "stages/render/turntable.h"
+#include "tests/stages/render/test_scenes.h"
+
+#include <fmt/format.h>
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+
+using namespace heliograph;
+using Clock = std::chrono::steady_clock;
+
+static double msSince(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+int main(int argc, char** argv) {
+    auto start = Clock::now();
+    render::RenderSettings s;
+    s.frames = 36;
+    s.complexity = 3;
+    std::string out;
+    bool env = true;
+    for (int i = 1; i < argc; ++i) {
+        std::string a = argv[i];
+        auto next = [&]() { return i + 1 < argc ? std::string(argv[++i]) : std::string(); };
+        if (a == "--frames") s.frames = std::stoul(next());
+        else if (a == "--size") s.width = s.height = std::stoul(next());
+        else if (a == "--msaa") s.msaa = std::stoul(next());
+        else if (a == "--level") s.complexity = std::stoi(next());
+        else if (a == "--out") out = next();
+        else if (a == "--no-env") env = false;
+        else {
+            std::cerr << "unknown argument " << a << "\n";
+            return 2;
+        }
+    }
+    scene::Scene scene;
+    scene.sourcePath = "torus.usda";
+    scene::Material gold;
+    gold.baseColorFactor = glm::vec4(1.0f, 0.766f, 0.336f, 1.0f);
+    gold.metallicFactor = 1.0f;
+    gold.roughnessFactor = 0.3f;
+    test::addObject(scene, test::torusCage(96, 48, 1.0f, 0.35f), gold);
+
+    auto t = Clock::now();
+    auto device = gpu::Device::create({});
+    auto pool = std::make_shared<gpu::TexturePool>(device);
+    const double deviceMs = msSince(t);
+    t = Clock::now();
+    EnvironmentPtr environment;
+    if (env) {
+        bake::Baker baker(device, pool);
+        bake::BakeSettings bs;
+        auto lut = bake::loadOrBakeLut(baker, bs, bake::defaultCacheDir());
+        environment = baker.bakeSky(bake::SkyParams{}, bs, lut.lut).environment;
+    }
+    const double bakeMs = msSince(t);
+    t = Clock::now();
+    render::TurntableRenderer renderer(device, pool);
+    renderer.setScene(scene, s);
+    const double setupMs = msSince(t);
+    t = Clock::now();
+    std::vector<double> gpu;
+    double encodeMs = 0;
+    for (std::uint32_t i = 0; i < s.frames; ++i) {
+        auto f = renderer.renderFrame(i, s, environment);
+        gpu.push_back(f.gpuMs);
+        auto te = Clock::now();
+        if (!out.empty()) {
+            std::filesystem::create_directories(out);
+            image::writePng(std::filesystem::path(out) / fmt::format("frame_{:04d}.png", i + 1), f.srgba8, int(f.width),
+                            int(f.height), 4);
+        }
+        encodeMs += msSince(te);
+    }
+    const double framesMs = msSince(t);
+    std::sort(gpu.begin(), gpu.end());
+    rusage ru{};
+    getrusage(RUSAGE_SELF, &ru);
+    double load[3] = {0, 0, 0};
+    getloadavg(load, 3);
+    std::cout << fmt::format(
+        "{{\"frames\": {}, \"size\": {}, \"msaa\": {}, \"level\": {}, \"device_ms\": {:.0f}, \"bake_ms\": {:.0f}, "
+        "\"setup_ms\": {:.0f}, \"frames_ms\": {:.0f}, \"png_ms\": {:.0f}, \"median_frame_gpu_ms\": {:.1f}, "
+        "\"total_wall_s\": {:.2f}, \"peak_rss_mb\": {:.0f}, \"loadavg_1m\": {:.2f}}}\n",
+        s.frames, s.width, renderer.effectiveMsaa(s.msaa), s.complexity, deviceMs, bakeMs, setupMs, framesMs, encodeMs,
+        gpu[gpu.size() / 2], msSince(start) / 1000.0, ru.ru_maxrss / 1024.0, load[0]);
+    return 0;
+}
