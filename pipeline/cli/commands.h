@@ -22,5 +22,8 @@ Command registerBake(CLI::App& app);
 Command registerDoctor(CLI::App& app);
 Command registerInspect(CLI::App& app);
 Command registerRender(CLI::App& app);
+Command registerRun(CLI::App& app);
+Command registerPlan(CLI::App& app);
+Command registerCache(CLI::App& app);
 
 }  // namespace heliograph::cli

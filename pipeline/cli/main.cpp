@@ -21,6 +21,9 @@ int main(int argc, char** argv) {
     add(&heliograph::cli::registerDoctor);
     add(&heliograph::cli::registerInspect);
     add(&heliograph::cli::registerRender);
+    add(&heliograph::cli::registerRun);
+    add(&heliograph::cli::registerPlan);
+    add(&heliograph::cli::registerCache);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -211,7 +211,7 @@ Value Executor::produce(NodeId id) {
     StageContext ctx{&gpu_, &cache_, [&](const std::string& w) {
                          std::lock_guard l(warnMutex);
                          warnings.push_back(w);
-                     }};
+                     }, key};
     Value v;
     {
         std::unique_lock<std::mutex> lane;

@@ -64,6 +64,7 @@ struct StageContext {
     const ArtifactCache* cache = nullptr;
     // Non-fatal findings a stage wants in the report (a repaired pixel count, a missing texture).
     std::function<void(const std::string&)> warn = [](const std::string&) {};
+    std::string key;  // this node's key (a sink records it beside its output, see upToDate)
 };
 
 class Stage {

@@ -1,0 +1,74 @@
+// heliograph run [DIR]: every scene of an asset directory, imported, lit, rendered as a
+// turntable and published into OUT/<scene>/, incrementally: only what changed runs again.
+// heliograph plan [DIR]: the same decisions without doing the work (cmd_plan.cpp).
+#include "pipeline/cli/commands.h"
+#include "pipeline/engine/turntable/turntable_run.h"
+
+#include <iostream>
+#include <optional>
+
+namespace heliograph::cli {
+
+struct TurntableArgs {
+    std::string dir = "examples/showroom";
+    std::string out = "renders";
+    std::string env, cache, complexity, size;
+    int jobs = 1;
+    std::uint32_t frames = 0, cubeSize = 0;
+    bool json = false;
+    GpuOptions gpu;
+};
+
+// Shared by run and plan: the same flags mean the same thing.
+void addTurntableOptions(CLI::App& cmd, TurntableArgs& a) {
+    cmd.add_option("dir", a.dir, "asset directory (default examples/showroom)");
+    cmd.add_option("-o,--out", a.out, "output directory (default renders)");
+    cmd.add_option("--env", a.env, "lat-long HDR/EXR lighting every scene (overrides DomeLights and heliograph.json)");
+    cmd.add_option("--cache", a.cache, "artifact cache directory (default $XDG_CACHE_HOME/heliograph)");
+    cmd.add_option("-j,--jobs", a.jobs, "scenes in flight at once (CPU stages run in parallel; GPU work serialises)")
+        ->check(CLI::Range(1, 256));
+    cmd.add_option("--frames", a.frames, "turntable frames (default from heliograph.json, else 24)");
+    cmd.add_option("--size", a.size, "frame size WIDTHxHEIGHT (default from heliograph.json, else 512x512)");
+    cmd.add_option("--complexity", a.complexity, "subdivision: low | medium | high | veryhigh (usdrecord's levels)");
+    cmd.add_option("--cube-size", a.cubeSize, "environment cube face size (power of two; default 64)");
+    cmd.add_flag("--json", a.json, "print the report (report.json) to stdout");
+    addGpuOptions(cmd, a.gpu);
+}
+
+turntable::TurntableOptions turntableOptions(const TurntableArgs& a, bool plan, engine::Progress* progress) {
+    turntable::TurntableOptions o;
+    o.dir = a.dir;
+    o.out = a.out;
+    o.env = a.env;
+    o.cache = a.cache;
+    o.jobs = a.jobs;
+    if (a.frames) o.frames = a.frames;
+    if (!a.size.empty()) o.size = a.size;
+    if (!a.complexity.empty()) o.complexity = a.complexity;
+    if (a.cubeSize) o.cubeSize = a.cubeSize;
+    o.plan = plan;
+    o.device = {a.gpu.device, a.gpu.validation};
+    o.progress = progress;
+    return o;
+}
+
+Command registerRun(CLI::App& app) {
+    auto* cmd = app.add_subcommand("run", "render turntables of every scene in an asset directory, incrementally");
+    cmd->footer("Exit status: 0 every scene published; 2 some failed, all on bad input; 1 some failed internally.");
+    auto a = std::make_shared<TurntableArgs>();
+    addTurntableOptions(*cmd, *a);
+    return [a]() {
+        engine::Progress progress(stderr);
+        auto result = turntable::runTurntables(turntableOptions(*a, false, &progress));
+        if (a->json) std::cout << result.report.dump(2) << "\n";
+        else std::cout << turntable::formatSummary(result.report);
+        return result.exitStatus;
+    };
+}
+
+}  // namespace heliograph::cli
+
+namespace heliograph::cli {
+std::shared_ptr<TurntableArgs> makeTurntableArgs() { return std::make_shared<TurntableArgs>(); }
+bool turntableJson(const TurntableArgs& a) { return a.json; }
+}  // namespace heliograph::cli

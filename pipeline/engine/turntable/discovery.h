@@ -1,0 +1,45 @@
+// Scene discovery: every .usda/.usd/.usdz/.gltf/.glb under a directory that no other layer in
+// the directory references, sublayers or payloads is a scene; a referenced cage or a lighting
+// sublayer is not. Discovery is a light scan, not composition: the asset paths (@...@) of each
+// text layer and the buffer/image URIs of each .gltf, kept in the file index so an unchanged
+// file is not even read. The same scan gives each scene's layer closure for the Import key.
+#pragma once
+
+#include "pipeline/engine/file_index.h"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace heliograph::turntable {
+
+struct DiscoveredScene {
+    std::filesystem::path path;  // absolute
+    std::string stem;            // OUT/<stem>/; made unique by its directory when two files share one
+    // (path relative to the scene's directory, absolute path) of the scene file and every layer
+    // it composes, transitively; images are not layers (they are keyed where they are read).
+    std::vector<std::pair<std::string, std::filesystem::path>> layers;
+    std::vector<std::string> missing;  // referenced layers that do not exist (Import will fail)
+};
+
+struct NotAScene {
+    std::filesystem::path path;
+    std::string reason;
+};
+
+struct Discovery {
+    std::vector<DiscoveredScene> scenes;  // sorted by path
+    std::vector<NotAScene> others;
+};
+
+bool isSceneExtension(const std::filesystem::path& p);
+
+// dir: the asset directory. skip: a directory inside it not to scan (the output directory).
+// Throws InputError when dir is not a directory.
+Discovery discoverScenes(const std::filesystem::path& dir, engine::FileIndex& index,
+                         const std::filesystem::path& skip = {});
+
+// The asset paths a text layer or glTF file names, as written (the light scan).
+std::vector<std::string> scanAssetPaths(const std::filesystem::path& file);
+
+}  // namespace heliograph::turntable

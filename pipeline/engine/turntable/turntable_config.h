@@ -1,0 +1,54 @@
+// The settings of a turntable run: DIR/heliograph.json (defaults for the directory) overridden by
+// command-line flags. heliograph.json (every key optional):
+//   {
+//     "frames": 24, "size": "512x512", "complexity": "low|medium|high|veryhigh", "fps": 24,
+//     "environment": {"file": "studio.hdr"} | {"sky": "sun=35,120 zenith=..."}   (+ "intensity": 1)
+//     "key_light": "auto" | true | false,      auto: only for scenes with no environment and no lights
+//     "bake": {"cube_size": 64, "lut_size": 128, "lut_samples": 32, "irradiance_size": 32,
+//              "irradiance_samples": 2048, "prefilter_samples": 1024, "mips": 0},
+//     "render": {"msaa": 4, "exposure": 0, "tonemap": "neutral|aces|none",
+//                "background": "environment|color|transparent", "ambient": [r, g, b]},
+//     "contact_sheet": {"columns": 6, "thumb_width": 160}
+//   }
+#pragma once
+
+#include "pipeline/engine/turntable/scene_stages.h"
+#include "stages/bake/bake_settings.h"
+#include "stages/render/turntable.h"
+
+#include <array>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace heliograph::turntable {
+
+// Where a scene's light comes from, once resolved.
+struct EnvironmentSpec {
+    enum class Kind { None, File, Sky } kind = Kind::None;
+    std::filesystem::path file;
+    std::string sky;  // SkyParams text (canonical once resolved)
+    float intensity = 1.0f;
+    glm::vec3 color{1.0f};
+    std::array<double, 9> rotation{1, 0, 0, 0, 1, 0, 0, 0, 1};  // row-major, dome -> world
+    std::string origin;  // "--env", "DomeLight </World/Sky>", "heliograph.json"
+};
+
+struct TurntableConfig {
+    std::uint32_t frames = 24, width = 512, height = 512;
+    std::string complexity = "medium";
+    double fps = 24.0;
+    std::string keyLight = "auto";
+    EnvironmentSpec environment;  // the directory default
+    bake::BakeSettings bake;
+    render::RenderSettings render;
+    ContactSheetLayout sheet;
+};
+
+// Reads dir/heliograph.json when present (InputError naming the file and key when malformed).
+TurntableConfig loadTurntableConfig(const std::filesystem::path& dir);
+
+// "512x512" -> (512, 512); InputError otherwise.
+std::pair<std::uint32_t, std::uint32_t> parseSize(const std::string& text, const std::string& where);
+
+}  // namespace heliograph::turntable

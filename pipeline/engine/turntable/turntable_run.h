@@ -1,0 +1,53 @@
+// The turntable planner and run: discover the scenes of a directory, import them (or read their
+// summaries from the cache), resolve each scene's environment, decide what each scene does not
+// need, build the stage graph and bring every scene's publish up to date.
+//
+//   environment: --env > the scene's DomeLight (texture:file, intensity x 2^exposure, colour,
+//                rotation from its transform) > DIR/heliograph.json > constant ambient
+//   left out:    no environment -> no bake at all; no mesh that subdivides -> no Subdivide
+//                (OpenSubdiv); every material fully metallic -> no irradiance pass (the bake
+//                keeps a 1x1 irradiance cube nobody reads); no textures -> no decoding; no normal
+//                maps -> no tangents; no direct light -> no shadow pass
+//
+// Exit status: 0 when every scene published; 2 when some failed and every failure was bad input
+// (InputError: a broken file, a missing texture); 1 when any failure was internal.
+#pragma once
+
+#include "pipeline/engine/progress.h"
+#include "pipeline/gpu/device.h"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace heliograph::turntable {
+
+struct TurntableOptions {
+    std::filesystem::path dir = "examples/showroom";
+    std::filesystem::path out = "renders";
+    std::filesystem::path env;    // --env: overrides every scene's environment
+    std::filesystem::path cache;  // empty: bake::defaultCacheDir()
+    int jobs = 1;
+    std::optional<std::uint32_t> frames;
+    std::optional<std::string> size;  // "WxH"
+    std::optional<std::string> complexity;
+    std::optional<std::uint32_t> cubeSize;
+    bool plan = false;  // predict only: import what must be imported to decide, write nothing
+    gpu::DeviceOptions device;
+    engine::Progress* progress = nullptr;
+};
+
+struct TurntableResult {
+    nlohmann::json report;  // see report.json in README
+    int exitStatus = 0;
+};
+
+TurntableResult runTurntables(const TurntableOptions& options);
+
+// Human-readable text: `heliograph plan` and the summary after `heliograph run`.
+std::string formatPlan(const nlohmann::json& report);
+std::string formatSummary(const nlohmann::json& report);
+
+}  // namespace heliograph::turntable

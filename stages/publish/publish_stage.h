@@ -1,0 +1,56 @@
+// Publish: one scene's turntable into OUT/<stem>/:
+//   frames/frame_####.png, contact_sheet.png      (copied from the RenderScene artifact)
+//   ibl/radiance.exr, ibl/*.ktx2                  (copied from the environment and LUT artifacts)
+//   turntable.usda, lighting.usda                 (layers.h)
+//   publish.json                                  (the key it was published for, every file's hash)
+// The directory is built under a temporary name and renamed into place, so OUT/<stem>/ is
+// always a whole publish. upToDate(key) reads publish.json: a no-op run publishes nothing.
+#pragma once
+
+#include "pipeline/engine/stage.h"
+
+#include <glm/glm.hpp>
+
+#include <array>
+#include <filesystem>
+#include <string>
+
+namespace heliograph::publish {
+
+struct PublishParams {
+    std::filesystem::path outDir;  // OUT; the layer paths below are relative to OUT/<stem>/
+    std::string stem;
+    std::string assetPath;  // the scene file, relative to OUT/<stem>/
+    std::string sceneHash;
+    std::uint32_t frames = 1;
+    double framesPerSecond = 24.0;
+    // Lighting, as resolved for this scene.
+    std::string environment;  // source name; empty: constant ambient
+    std::string sourceHash;
+    float intensity = 1.0f;
+    glm::vec3 color{1.0f};
+    std::array<double, 9> rotation{1, 0, 0, 0, 1, 0, 0, 0, 1};
+    glm::vec3 ambient{0.03f};
+};
+
+class PublishStage final : public engine::Stage {
+public:
+    explicit PublishStage(PublishParams p) : p_(std::move(p)) {}
+    std::string name() const override { return "Publish"; }
+    std::uint32_t version() const override { return 1; }
+    std::vector<engine::PinSpec> inputPins() const override {
+        return {engine::artifactPin("render"), engine::artifactPin("environment", true),
+                engine::artifactPin("brdf_lut", true)};
+    }
+    const std::type_info& outputType() const override { return typeid(nlohmann::json); }
+    void describe(engine::KeyBuilder& key) const override;
+    engine::Value run(const engine::Inputs& in, engine::StageContext& ctx) const override;
+    bool upToDate(const std::string& key) const override;
+
+    std::filesystem::path sceneDir() const { return p_.outDir / p_.stem; }
+
+private:
+    PublishParams p_;
+};
+
+}  // namespace heliograph::publish
