@@ -27,6 +27,8 @@ struct BakeArgs {
     std::string output;
     std::string preset = "default";
     std::string lutMethod;
+    std::string prefilterMethod;
+    std::string irradianceMethod;
     std::string cache;
     bool exr = false;
     bool json = false;
@@ -62,6 +64,13 @@ Command registerBake(CLI::App& app) {
     auto* lsamp = cmd->add_option("--lut-samples", a->s.lutSamples,
                                   "BRDF LUT samples per texel (sampled) or nodes per axis (quadrature)");
     cmd->add_option("--lut-method", a->lutMethod, "sampled | quadrature");
+    cmd->add_option("--prefilter", a->prefilterMethod,
+                    "sampled (filtered importance sampling; default) | hybrid (exact sums where roughness >= 0.5)")
+        ->check(CLI::IsMember({"sampled", "hybrid"}));
+    cmd->add_option("--irradiance", a->irradianceMethod, "exact (sum over the 32^2 mip; default) | sampled")
+        ->check(CLI::IsMember({"exact", "sampled"}));
+    auto* light = cmd->add_option("--light-texels", a->s.maxLightTexels,
+                                  "bright texels summed exactly in sampled mips (default 1024; 0 = off)");
     auto* inten = cmd->add_option("--intensity", a->s.intensity, "radiance multiplier (1)");
     auto* rot = cmd->add_option("--rotate", a->s.rotateDegrees, "rotate the environment about the up axis, degrees");
     cmd->add_flag("--exr", a->exr, "also write lat-long EXR images of each product");
@@ -71,7 +80,7 @@ Command registerBake(CLI::App& app) {
     cmd->add_option("--cache", a->cache, "cache directory for the BRDF LUT (default $XDG_CACHE_HOME/heliograph)");
     addGpuOptions(*cmd, a->gpu);
 
-    return [a, cube, isize, isamp, samp, mips, lsize, lsamp, inten, rot]() {
+    return [a, cube, isize, isamp, samp, mips, lsize, lsamp, inten, rot, light]() {
         if (a->source.empty() == a->sky.empty())
             throw InputError("bake", "give exactly one of an environment image or --sky PARAMS");
         // The preset sets the methods; explicit flags then override single values.
@@ -88,6 +97,12 @@ Command registerBake(CLI::App& app) {
         take(lsamp, s.lutSamples, a->s.lutSamples);
         take(inten, s.intensity, a->s.intensity);
         take(rot, s.rotateDegrees, a->s.rotateDegrees);
+        take(light, s.maxLightTexels, a->s.maxLightTexels);
+        if (!a->prefilterMethod.empty())
+            s.prefilterMethod = a->prefilterMethod == "hybrid" ? bake::PrefilterMethod::Hybrid : bake::PrefilterMethod::Sampled;
+        if (!a->irradianceMethod.empty())
+            s.irradianceMethod =
+                a->irradianceMethod == "exact" ? bake::IrradianceMethod::Exact : bake::IrradianceMethod::Sampled;
         if (!a->lutMethod.empty()) {
             s.lutMethod = parseLutMethod(a->lutMethod);
             if (!lsamp->count()) s.lutSamples = bake::BakeSettings::defaultLutSamples(s.lutMethod);

@@ -16,7 +16,22 @@ layout(binding = 0) uniform sampler2DArray src;  // one mip of the environment, 
 layout(binding = 1, rgba32f) uniform writeonly image2DArray dst;
 layout(std430, binding = 2) readonly buffer Texels { vec4 texels[]; };  // (direction, solid angle)
 layout(std430, binding = 3) readonly buffer Tiles { vec4 tileCones[]; };  // per 64 texels: (axis, half-angle)
+layout(std430, binding = 4) readonly buffer Lights { vec4 lights[]; };  // (dir, solid angle), (rgb, 0)
 layout(push_constant) uniform Push { ConvolveExactPush p; };
+
+// The kernel K(n, l) Omega without constants (the normalisation removes them).
+float kernel(vec3 n, vec3 l, float omega) {
+    float c = dot(n, l);
+    if (c <= 0.0) return 0.0;
+    float k = c * omega;
+    if (p.ggx != 0u) {
+        // h = (n + l) / |n + l| gives (n.h)^2 = (1 + n.l) / 2: no normalisation needed.
+        float a2 = p.alpha * p.alpha;
+        float t = 0.5 * (1.0 + c) * (a2 - 1.0) + 1.0;
+        k *= a2 / (t * t);
+    }
+    return k;
+}
 
 shared vec4 tileDir[64];
 shared vec3 tileRadiance[64];
@@ -54,19 +69,17 @@ void main() {
         uint count = min(64u, total - base);
         for (uint i = 0u; i < count; ++i) {
             vec4 d = tileDir[i];
-            float c = dot(n, d.xyz);
-            if (c <= 0.0) continue;
-            float k = c * d.w;
-            if (p.ggx != 0u) {
-                // h = (n + l) / |n + l| gives (n.h)^2 = (1 + n.l) / 2: no normalisation needed.
-                float a2 = p.alpha * p.alpha;
-                float t = 0.5 * (1.0 + c) * (a2 - 1.0) + 1.0;
-                k *= a2 / (t * t);  // D without its constant 1/pi, which the normalisation removes
-            }
+            float k = kernel(n, d.xyz, d.w);
             sum += k * tileRadiance[i];
             wsum += k;
         }
         barrier();
+    }
+    // Bright texels taken out of the source come back at their own (finer) positions. Their solid
+    // angle is already in wsum: the residual still covers the whole sphere, with zeros there.
+    for (uint j = 0u; j < p.lightCount; ++j) {
+        vec4 dw = lights[2u * j];
+        sum += kernel(n, dw.xyz, dw.w) * lights[2u * j + 1u].rgb;
     }
     if (inside) imageStore(dst, ivec3(id), vec4(sum / max(wsum, 1e-30), 1.0));
 }

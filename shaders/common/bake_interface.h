@@ -38,6 +38,7 @@ struct ConvolveExactPush {
     uint srcSize;   // face size of the source mip summed over
     uint ggx;       // 0: cosine kernel (irradiance), 1: GGX D x cosine (prefilter)
     float alpha;    // GGX alpha = roughness^2
+    uint lightCount;  // bright texels added exactly (the source mip is the residual without them)
 };
 
 struct BrdfLutPush {

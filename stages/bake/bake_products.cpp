@@ -86,6 +86,13 @@ json settingsJson(const BakeSettings& s, const BakePlan& plan) {
             {"lut_samples", s.lutSamples},
             {"lut_method", s.lutMethod == LutMethod::Quadrature ? "quadrature" : "sampled"},
             {"filtered_importance_sampling", s.filteredImportanceSampling},
+            {"irradiance_method", s.irradianceMethod == IrradianceMethod::Exact ? "exact" : "sampled"},
+            {"irradiance_source_size", s.irradianceSourceSize},
+            {"prefilter_method", s.prefilterMethod == PrefilterMethod::Hybrid ? "hybrid" : "sampled"},
+            {"exact_output_max", s.maxExactOutputSize},
+            {"light_texels_max", s.maxLightTexels},
+            {"light_source_size", s.lightSourceSize},
+            {"light_threshold", s.lightThreshold},
             {"rotate_per_texel", s.rotatePerTexel},
             {"intensity", s.intensity},
             {"rotate_degrees", s.rotateDegrees}};

@@ -55,7 +55,8 @@ BakePlan planBake(const BakeSettings& s, std::uint32_t sourceWidth, std::uint32_
     }
     // Source texels per cube texel along one axis at a face centre: (2 / w) / (pi / H).
     double ratio = (2.0 / p.cubeSize) / (3.14159265358979 / std::max(1u, sourceHeight));
-    p.subsamples = std::clamp(static_cast<std::uint32_t>(std::ceil(2.0 * ratio)), 2u, 16u);
+    p.subsamples = s.equirectSubsamples ? std::min(s.equirectSubsamples, 16u)
+                                        : std::clamp(static_cast<std::uint32_t>(std::ceil(2.0 * ratio)), 2u, 16u);
 
     auto chain = [](std::uint64_t size, std::uint32_t mips) {
         std::uint64_t texels = 0;

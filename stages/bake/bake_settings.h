@@ -12,8 +12,11 @@ enum class LutMethod { Sampled, Quadrature };
 // Sampled: cosine-weighted Hammersley samples (the seed). Exact: a sum over every texel of a low
 // mip with exact solid angles (shaders/bake/convolve_exact.comp).
 enum class IrradianceMethod { Sampled, Exact };
-// Sampled: GGX importance sampling at every mip. Hybrid: exact summation over a low mip where
-// the lobe is wide enough for one (roughness >= ~0.5), importance sampling below.
+// Sampled: GGX filtered importance sampling at every mip (of the residual cube when bright texels
+// are extracted). Hybrid (default): an exact sum over a 32^2 mip of the residual (plus the bright
+// texels) where the lobe is wide enough and the mip at most maxExactOutputSize, sampling
+// elsewhere. `heliograph report` chose it: at r = 0.5 on 64^2 sampling is 2x cheaper than an
+// exact sum for equal error, at r >= 0.75 (32^2 and smaller) the exact sum is cheap and better.
 enum class PrefilterMethod { Sampled, Hybrid };
 
 struct BakeSettings {
@@ -31,6 +34,7 @@ struct BakeSettings {
     std::uint32_t irradianceSourceSize = 32;  // face size of the mip the exact sum runs over
     PrefilterMethod prefilterMethod = PrefilterMethod::Hybrid;
     std::uint32_t maxExactSourceSize = 32;    // largest source mip an exact prefilter sum may use
+    std::uint32_t maxExactOutputSize = 32;    // largest prefiltered mip computed by an exact sum
     // Bright-texel extraction for the importance-sampled mips (light_extraction.h): texels of the
     // lightSourceSize mip brighter than lightThreshold x the mean, at most maxLightTexels.
     std::uint32_t maxLightTexels = 1024;
@@ -38,6 +42,7 @@ struct BakeSettings {
     float lightThreshold = 2.0f;
     bool filteredImportanceSampling = true;  // false: every sample reads mip 0 (the seed)
     bool rotatePerTexel = false;
+    std::uint32_t equirectSubsamples = 0;  // n x n per cube texel; 0: from the size ratio
     float intensity = 1.0f;
     float rotateDegrees = 0.0f;  // environment rotation about the up axis (+Y)
     std::string preset = "default";

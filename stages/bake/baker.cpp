@@ -55,7 +55,8 @@ struct Baker::Pipelines {
                    sizeof(ConvolvePush)),
           convolveExact(d, "bake/convolve_exact.comp",
                         {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
-                         VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+                         VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                         VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
                         sizeof(ConvolveExactPush)),
           brdf(d, "bake/brdf_lut.comp", {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
                sizeof(BrdfLutPush)),
@@ -166,17 +167,51 @@ BakeResult Baker::bakeTexture(std::shared_ptr<const gpu::Texture> equirect, cons
     result.passes.push_back(buildMips(*env, "environment_mips"));
     const bool fis = settings.filteredImportanceSampling;
 
+    // The brightest texels are taken out of a residual cube and summed exactly by every
+    // convolution (light_extraction.h): small bright sources are what sampling turns into noise
+    // and what a coarse exact sum puts in the wrong place.
+    std::shared_ptr<const gpu::Texture> residualEnv = env;
+    BrightTexels bright;
+    if (settings.maxLightTexels > 0) {
+        auto start = std::chrono::steady_clock::now();
+        std::uint32_t lightSize = std::min(settings.lightSourceSize, size), lightMip = 0;
+        while ((size >> lightMip) > lightSize) ++lightMip;
+        bright = extractBrightTexels(readbackLevel(*env, lightMip, kGeneral), lightSize, settings.maxLightTexels,
+                                     settings.lightThreshold);
+        if (bright.count()) {
+            std::vector<float> level0 = readbackLevel(*env, 0, kGeneral);
+            removeBrightTexels(level0, size, bright);
+            auto residual = pool_->allocCubemap(size, kWorkFormat, plan.envMips, kCubeUsage);
+            gpu::Buffer staging(device_, level0.size() * sizeof(float), VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
+            std::memcpy(staging.mapped(), level0.data(), level0.size() * sizeof(float));
+            device_->submitAndWait([&](VkCommandBuffer cmd) {
+                gpu::imageBarrier(cmd, *residual, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
+                gpu::copyBufferToTexture(cmd, staging, 0, *residual, 0);
+                gpu::imageBarrier(cmd, *residual, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, kGeneral);
+            });
+            PassTiming mips = buildMips(*residual, "bright_texel_extraction");
+            mips.wallMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+            result.passes.push_back(mips);
+            residualEnv = residual;
+        }
+    }
+    result.brightTexels = bright.count();
+    result.brightEnergyFraction = bright.energyFraction;
+    auto lightBuf = tableBuffer(device_, bright.table);
+
     // Pass 2: irradiance.
     auto irradiance = pool_->allocCubemap(settings.irradianceSize, kWorkFormat, 1, kCubeUsage);
     if (settings.irradianceMethod == IrradianceMethod::Exact) {
         std::uint32_t q = std::min(settings.irradianceSourceSize, size);
         result.passes.push_back(
-            runExact("irradiance", *env, q, *irradiance, 0, false, 0.0f, [&](VkCommandBuffer cmd) {
+            runExact("irradiance", *residualEnv, q, *irradiance, 0, false, 0.0f, *lightBuf, bright.count(),
+                     [&](VkCommandBuffer cmd) {
                 gpu::imageBarrier(cmd, *irradiance, VK_IMAGE_LAYOUT_UNDEFINED, kGeneral);
             }));
     } else {
         SampleTable table = irradianceSamples(settings.irradianceSamples, size, plan.envMips, fis);
         auto buf = tableBuffer(device_, table.data);
+        // The seed's method: cosine samples of the whole environment, no bright-texel sum.
         auto noLights = tableBuffer(device_, std::vector<float>{});
         VkDescriptorSet set = p_->convolve.makeSet({DescriptorWrite::sampled(env->view(), p_->cubeSampler, kGeneral),
                                                     DescriptorWrite::storageImage(irradiance->storageView(0)),
@@ -201,54 +236,20 @@ BakeResult Baker::bakeTexture(std::shared_ptr<const gpu::Texture> equirect, cons
         region.extent = {size, size, 1};
         vkCmdCopyImage(cmd, env->image(), kGeneral, prefiltered->image(), kGeneral, 1, &region);
     }));
-    auto exactSize = [&](std::uint32_t m) {
-        return settings.prefilterMethod == PrefilterMethod::Hybrid
-                   ? exactSourceSize(mipRoughness(m, plan.prefilteredMips), settings.maxExactSourceSize, size)
-                   : 0u;
-    };
-    bool anySampled = false;
-    for (std::uint32_t m = 1; m < plan.prefilteredMips; ++m) anySampled |= exactSize(m) == 0;
-    // The importance-sampled mips read a cube with its brightest texels taken out; those come
-    // back through an exact sum in the same kernel.
-    std::shared_ptr<const gpu::Texture> sampledEnv = env;
-    BrightTexels bright;
-    if (anySampled && settings.maxLightTexels > 0) {
-        auto start = std::chrono::steady_clock::now();
-        std::uint32_t lightSize = std::min(settings.lightSourceSize, size), lightMip = 0;
-        while ((size >> lightMip) > lightSize) ++lightMip;
-        bright = extractBrightTexels(readbackLevel(*env, lightMip, kGeneral), lightSize, settings.maxLightTexels,
-                                     settings.lightThreshold);
-        if (bright.count()) {
-            std::vector<float> level0 = readbackLevel(*env, 0, kGeneral);
-            removeBrightTexels(level0, size, bright);
-            auto residual = pool_->allocCubemap(size, kWorkFormat, plan.envMips, kCubeUsage);
-            gpu::Buffer staging(device_, level0.size() * sizeof(float), VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
-            std::memcpy(staging.mapped(), level0.data(), level0.size() * sizeof(float));
-            device_->submitAndWait([&](VkCommandBuffer cmd) {
-                gpu::imageBarrier(cmd, *residual, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
-                gpu::copyBufferToTexture(cmd, staging, 0, *residual, 0);
-                gpu::imageBarrier(cmd, *residual, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, kGeneral);
-            });
-            PassTiming mips = buildMips(*residual, "bright_texel_extraction");
-            mips.wallMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-            result.passes.push_back(mips);
-            sampledEnv = residual;
-        }
-    }
-    result.brightTexels = bright.count();
-    result.brightEnergyFraction = bright.energyFraction;
-    auto lightBuf = tableBuffer(device_, bright.table);
     for (std::uint32_t m = 1; m < plan.prefilteredMips; ++m) {
         double roughness = mipRoughness(m, plan.prefilteredMips);
-        std::uint32_t q = exactSize(m);
+        // Exact sums where the lobe is wide and the mip small enough for one to be cheap.
+        std::uint32_t q = settings.prefilterMethod == PrefilterMethod::Hybrid && (size >> m) <= settings.maxExactOutputSize
+                              ? exactSourceSize(roughness, settings.maxExactSourceSize, size)
+                              : 0u;
         if (q) {
-            result.passes.push_back(runExact(fmt::format("prefilter_mip{}", m), *env, q, *prefiltered, m, true,
-                                             float(roughness * roughness), nullptr));
+            result.passes.push_back(runExact(fmt::format("prefilter_mip{}", m), *residualEnv, q, *prefiltered, m, true,
+                                             float(roughness * roughness), *lightBuf, bright.count(), nullptr));
             continue;
         }
         SampleTable table = ggxSamples(settings.prefilterSamples, roughness, size, plan.envMips, fis);
         auto buf = tableBuffer(device_, table.data);
-        VkDescriptorSet set = p_->convolve.makeSet({DescriptorWrite::sampled(sampledEnv->view(), p_->cubeSampler, kGeneral),
+        VkDescriptorSet set = p_->convolve.makeSet({DescriptorWrite::sampled(residualEnv->view(), p_->cubeSampler, kGeneral),
                                                     DescriptorWrite::storageImage(prefiltered->storageView(m)),
                                                     DescriptorWrite::storageBuffer(buf->handle()),
                                                     DescriptorWrite::storageBuffer(lightBuf->handle())});
@@ -313,6 +314,7 @@ std::vector<float> Baker::readbackLevel(const gpu::Texture& t, std::uint32_t mip
 
 PassTiming Baker::runExact(const std::string& name, const gpu::Texture& env, std::uint32_t srcSize,
                            const gpu::Texture& dst, std::uint32_t dstMip, bool ggx, float alpha,
+                           const gpu::Buffer& lights, std::uint32_t lightCount,
                            const std::function<void(VkCommandBuffer)>& before) {
     // The source mip whose faces are srcSize texels wide.
     std::uint32_t srcMip = 0;
@@ -322,8 +324,9 @@ PassTiming Baker::runExact(const std::string& name, const gpu::Texture& env, std
     VkDescriptorSet set = p_->convolveExact.makeSet({DescriptorWrite::sampled(env.storageView(srcMip), p_->nearestSampler, kGeneral),
                                                      DescriptorWrite::storageImage(dst.storageView(dstMip)),
                                                      DescriptorWrite::storageBuffer(buf->handle()),
-                                                     DescriptorWrite::storageBuffer(cones->handle())});
-    ConvolveExactPush push{std::max(1u, dst.desc().width >> dstMip), srcSize, ggx ? 1u : 0u, alpha};
+                                                     DescriptorWrite::storageBuffer(cones->handle()),
+                                                     DescriptorWrite::storageBuffer(lights.handle())});
+    ConvolveExactPush push{std::max(1u, dst.desc().width >> dstMip), srcSize, ggx ? 1u : 0u, alpha, lightCount};
     return runPass(name, [&](VkCommandBuffer cmd) {
         if (before) before(cmd);
         p_->convolveExact.bind(cmd, set, &push, sizeof push);

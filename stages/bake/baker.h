@@ -7,6 +7,7 @@
 // and GPU time (timestamps) are both measured.
 #pragma once
 
+#include "pipeline/gpu/buffer.h"
 #include "pipeline/gpu/compute.h"
 #include "pipeline/gpu/device.h"
 #include "pipeline/gpu/texture_pool.h"
@@ -85,7 +86,8 @@ private:
     std::vector<float> readbackLevel(const gpu::Texture& t, std::uint32_t mip, VkImageLayout layout) const;
     // One exact-summation pass (convolve_exact.comp) from env's srcSize mip into dst's dstMip.
     PassTiming runExact(const std::string& name, const gpu::Texture& env, std::uint32_t srcSize, const gpu::Texture& dst,
-                        std::uint32_t dstMip, bool ggx, float alpha, const std::function<void(VkCommandBuffer)>& before);
+                        std::uint32_t dstMip, bool ggx, float alpha, const gpu::Buffer& lights, std::uint32_t lightCount,
+                        const std::function<void(VkCommandBuffer)>& before);
 
     std::shared_ptr<const gpu::Device> device_;
     std::shared_ptr<gpu::TexturePool> pool_;

@@ -83,6 +83,24 @@ glm::dvec3 SourceIntegrator::prefiltered(const glm::dvec3& n, double roughness) 
     return sum / wsum;
 }
 
+glm::dvec3 cubeTexelAverage(const LatLong& src, std::uint32_t face, std::uint32_t x, std::uint32_t y,
+                            std::uint32_t size, std::uint32_t n) {
+    glm::dvec3 sum(0.0);
+    for (std::uint32_t j = 0; j < n; ++j)
+        for (std::uint32_t i = 0; i < n; ++i) {
+            glm::dvec2 uv = directionToLatLong(cubeDirection(face, (x + (i + 0.5) / n) / size, (y + (j + 0.5) / n) / size));
+            // Bilinear with wrap in u and clamp in v, as the bake's sampler does.
+            double fx = uv.x * src.width - 0.5, fy = std::clamp(uv.y * src.height - 0.5, 0.0, src.height - 1.0);
+            double x0 = std::floor(fx), y0 = std::floor(fy);
+            double ax = fx - x0, ay = fy - y0;
+            auto wrap = [&](double v) { return std::uint32_t((long long)(v) % (long long)src.width + src.width) % src.width; };
+            std::uint32_t xa = wrap(x0), xb = wrap(x0 + 1);
+            std::uint32_t ya = std::uint32_t(y0), yb = std::min<std::uint32_t>(ya + 1, src.height - 1);
+            sum += glm::mix(glm::mix(src.at(xa, ya), src.at(xb, ya), ax), glm::mix(src.at(xa, yb), src.at(xb, yb), ax), ay);
+        }
+    return sum / double(n * n);
+}
+
 LatLong downsample(const LatLong& src, std::uint32_t f) {
     LatLong out{src.width / f, src.height / f, {}};
     out.rgba.assign(std::size_t(out.width) * out.height * 4, 0.0f);

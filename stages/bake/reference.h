@@ -39,6 +39,11 @@ private:
     std::vector<double> omega_;
 };
 
+// The mean radiance over cube texel (x, y) of `face` (face size `size`), by n x n subsamples of
+// the source with fp64 bilinear interpolation: the reference for the equirect -> cube pass.
+glm::dvec3 cubeTexelAverage(const LatLong& src, std::uint32_t face, std::uint32_t x, std::uint32_t y,
+                            std::uint32_t size, std::uint32_t n);
+
 // Box-downsamples a lat-long by an integer factor (power-preserving per row band), for cheaper
 // references where the lobe is much wider than a pixel.
 LatLong downsample(const LatLong& src, std::uint32_t factor);
