@@ -21,6 +21,7 @@ void addGpuOptions(CLI::App& cmd, GpuOptions& options);
 Command registerBake(CLI::App& app);
 Command registerDoctor(CLI::App& app);
 Command registerInspect(CLI::App& app);
+Command registerReport(CLI::App& app);
 Command registerRender(CLI::App& app);
 Command registerRun(CLI::App& app);
 Command registerPlan(CLI::App& app);

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
     add(&heliograph::cli::registerBake);
     add(&heliograph::cli::registerDoctor);
     add(&heliograph::cli::registerInspect);
+    add(&heliograph::cli::registerReport);
     add(&heliograph::cli::registerRender);
     add(&heliograph::cli::registerRun);
     add(&heliograph::cli::registerPlan);

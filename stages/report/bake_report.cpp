@@ -67,7 +67,7 @@ std::vector<Config> configurations(bool quick) {
             out.push_back(hybrid);
         }
     }
-    Config plainExact{"exact sums, no bright texels", BakeSettings{}, "exact sum", "hybrid (exact sums everywhere wide)", "", false};
+    Config plainExact{"exact sums, no bright texels", BakeSettings{}, "exact sum", "exact sums, no bright texels", "", false};
     plainExact.s.maxLightTexels = 0;
     plainExact.s.maxExactOutputSize = 4096;
     out.push_back(plainExact);

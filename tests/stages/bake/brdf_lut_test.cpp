@@ -1,5 +1,6 @@
 // The split-sum LUT against ibl-methods.md's fp64 Gauss-Legendre table (height-correlated Smith,
 // Schlick Fresnel, alpha = r^2) and against its closed forms.
+#include "stages/bake/brdf_reference.h"
 #include "stages/bake/lut_cache.h"
 #include "tests/support/gpu_fixture.h"
 #include "tests/support/test_paths.h"
@@ -10,32 +11,6 @@
 namespace heliograph::test {
 namespace {
 
-struct Reference {
-    double NoV, r, A, B;
-};
-// ibl-methods.md section 4, "HC-Smith A / B" columns.
-constexpr Reference kTable[] = {
-    {0.5, 0.0, 0.96875, 0.03125},   {0.5, 0.25, 0.95569, 0.03264}, {1.0, 0.5, 0.91579, 0.00003},
-    {0.5, 0.5, 0.83492, 0.02235},   {0.25, 0.5, 0.75925, 0.08083}, {0.1, 0.5, 0.75193, 0.13969},
-    {0.5, 0.75, 0.65469, 0.00848},  {1.0, 1.0, 0.30682, 0.00003},  {0.5, 1.0, 0.44771, 0.00299},
-    {0.1, 1.0, 0.73634, 0.02387},   {0.01, 1.0, 0.91107, 0.04278},
-};
-
-// Bilinear lookup at (NoV, r) with texel centres at (i + 0.5) / size, clamped: how a sampler
-// with CLAMP_TO_EDGE reads the LUT.
-glm::dvec2 lookup(const bake::HostTexture& lut, double NoV, double r) {
-    const double n = lut.width;
-    double x = std::clamp(NoV * n - 0.5, 0.0, n - 1), y = std::clamp(r * n - 0.5, 0.0, n - 1);
-    auto x0 = static_cast<std::uint32_t>(x), y0 = static_cast<std::uint32_t>(y);
-    std::uint32_t x1 = std::min<std::uint32_t>(x0 + 1, lut.width - 1), y1 = std::min<std::uint32_t>(y0 + 1, lut.width - 1);
-    double fx = x - x0, fy = y - y0;
-    auto at = [&](std::uint32_t xx, std::uint32_t yy) {
-        const float* p = lut.levels[0].data() + (std::size_t(yy) * lut.width + xx) * 2;
-        return glm::dvec2(p[0], p[1]);
-    };
-    return glm::mix(glm::mix(at(x0, y0), at(x1, y0), fx), glm::mix(at(x0, y1), at(x1, y1), fx), fy);
-}
-
 class BrdfLut : public GpuTest {
 protected:
     // Worst |error| over the table.
@@ -44,11 +19,7 @@ protected:
         bake::HostTexture h = baker().readback(*lut);
         EXPECT_EQ(h.width, s.lutSize);
         EXPECT_EQ(h.channels, 2u);
-        double worst = 0;
-        for (const auto& ref : kTable) {
-            glm::dvec2 ab = lookup(h, ref.NoV, ref.r);
-            worst = std::max({worst, std::abs(ab.x - ref.A), std::abs(ab.y - ref.B)});
-        }
+        double worst = bake::lutWorstError(h);
         std::printf("%s: worst |error| over the 11 reference points %.2e\n", label, worst);
         return worst;
     }
