@@ -225,6 +225,10 @@ Value Executor::produce(NodeId id) {
             cache_.commit(*writer, {{"stage", stage->name()}, {"version", stage->version()}, {"key_text", keyText}});
         }
     }
+    {
+        std::lock_guard lock(mutex_);
+        corrupt = corrupt || slot(id).damaged;
+    }
     std::string reason = !keep                ? "not kept in the cache: runs when its consumers need it"
                          : corrupt            ? "cache entry was damaged: rebuilt"
                          : options_.readOnly ? "not in the cache (run in memory to plan)"
@@ -262,8 +266,13 @@ std::shared_ptr<const ArtifactReader> Executor::artifactOf(NodeId id) {
                 return r;
             }
         } catch (const CorruptEntry& e) {
-            if (options_.progress)
-                options_.progress->message(fmt::format("warning: {}: {}; rebuilding it", describe(id), e.what()));
+            std::string msg = fmt::format("warning: {}: {}; rebuilding it", describe(id), e.what());
+            if (options_.progress) options_.progress->message(msg);
+            {
+                std::lock_guard lock(mutex_);
+                slot(id).record.warnings.push_back(msg);
+                slot(id).damaged = true;
+            }
             cache_.discard(key);
         }
     }

@@ -75,7 +75,7 @@ private:
         Value value;
         std::exception_ptr error;
         NodeRecord record;
-        bool loggedFinish = false;
+        bool damaged = false;  // its cache entry was found damaged this run
     };
     Value produce(NodeId id);
     Value tryLoad(NodeId id, bool& corrupt);

@@ -8,3 +8,8 @@ heliograph_test(heliograph_turntable_tests
   LIBS heliograph_turntable heliograph_import
   LABELS unit)
 target_compile_definitions(heliograph_turntable_tests PRIVATE HELIOGRAPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+heliograph_test(heliograph_turntable_run_tests
+  SOURCES turntable_run_test.cpp
+  LIBS heliograph_turntable heliograph_core
+  LABELS gpu)
