@@ -24,11 +24,15 @@ std::shared_ptr<bake::Baker> bakerOf(engine::StageContext& ctx) {
 
 const char* lutMethodName(bake::LutMethod m) { return m == bake::LutMethod::Quadrature ? "quadrature" : "sampled"; }
 
-void addBakeSpirv(engine::KeyBuilder& key) {
-    for (const char* m : {"bake/equirect_to_cube.comp", "bake/downsample_cube.comp", "bake/convolve.comp",
-                          "bake/convolve_exact.comp"})
-        key.addSpirv(m);
-}
+// Every bake module, not a hand-kept list: a new pass's shader must not be missed by the key
+// (over-invalidating on an unrelated bake shader change is the safe side).
+void addBakeSpirv(engine::KeyBuilder& key) { key.addSpirvPrefix("bake/"); }
+
+constexpr std::size_t SIZEOF_BAKE_SETTINGS_CHECKED = 112;  // x86-64 libstdc++
+// A new BakeSettings field must be added to describeBakeSettings (or knowingly left out, like
+// the LUT's and intensity): this fails to compile until someone looks.
+static_assert(sizeof(bake::BakeSettings) == SIZEOF_BAKE_SETTINGS_CHECKED,
+              "BakeSettings changed: update describeBakeSettings, then SIZEOF_BAKE_SETTINGS_CHECKED");
 }  // namespace
 
 void describeBakeSettings(engine::KeyBuilder& key, const bake::BakeSettings& s) {
@@ -40,6 +44,11 @@ void describeBakeSettings(engine::KeyBuilder& key, const bake::BakeSettings& s) 
         .add("prefilter_samples", s.prefilterSamples)
         .add("prefilter_method", int(s.prefilterMethod))
         .add("max_exact_source_size", s.maxExactSourceSize)
+        .add("max_exact_output_size", s.maxExactOutputSize)
+        .add("max_light_texels", s.maxLightTexels)
+        .add("light_source_size", s.lightSourceSize)
+        .add("light_threshold", double(s.lightThreshold))
+        .add("equirect_subsamples", s.equirectSubsamples)
         .add("mips", s.mips)
         .add("filtered_importance_sampling", s.filteredImportanceSampling)
         .add("rotate_per_texel", s.rotatePerTexel)

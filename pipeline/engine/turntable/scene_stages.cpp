@@ -22,6 +22,12 @@ constexpr int kRenderFormat = 1;  // frames/*.png + contact_sheet.png + render.j
 
 json vec3(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
 
+// Every RenderSettings field is part of RenderScene's key: this fails to compile when the
+// renderer adds one, until settingsJson names it.
+constexpr std::size_t kRenderSettingsSizeChecked = 160;  // x86-64 libstdc++
+static_assert(sizeof(render::RenderSettings) == kRenderSettingsSizeChecked,
+              "RenderSettings changed: add the new field to settingsJson, then update the size");
+
 json settingsJson(const render::RenderSettings& s) {
     return {{"width", s.width}, {"height", s.height}, {"frames", s.frames}, {"camera", s.camera},
             {"spin", int(s.spin)}, {"background", int(s.background)},
