@@ -12,6 +12,7 @@ endif()
 
 option(HELIOGRAPH_WERROR "Treat warnings as errors (CI)" OFF)
 option(HELIOGRAPH_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(HELIOGRAPH_FUZZ "Build the libFuzzer targets in tests/fuzz (clang; the fuzz preset)" OFF)
 add_compile_options(-Wall -Wextra)
 if(HELIOGRAPH_WERROR)
   add_compile_options(-Werror)

@@ -1,0 +1,39 @@
+// USDZ packages: the zip index from memory (UsdzPackage::fromBytes, every member's bytes), then
+// the package as a stage (Stage::open on a scratch copy) through import.
+#include "formats/usd/import.h"
+#include "formats/usd/stage.h"
+#include "formats/usd/usdz.h"
+#include "pipeline/core/error.h"
+#include "tests/fuzz/fuzz_support.h"
+
+namespace heliograph::fuzz {
+
+int usdz(const std::uint8_t* data, std::size_t size) {
+    const std::string_view bytes = asText(data, size);
+    try {
+        auto pkg = usd::UsdzPackage::fromBytes(std::string(bytes), "fuzz.usdz");
+        std::size_t total = 0;
+        for (const auto& m : pkg->members()) {
+            std::string_view member = pkg->bytes(m);
+            if (!member.empty()) total += static_cast<unsigned char>(member.front()) + static_cast<unsigned char>(member.back());
+            if (pkg->find(m.name) == nullptr) __builtin_trap();  // every indexed member can be found again
+        }
+        (void)total;
+    } catch (const InputError&) {
+        return 0;
+    }
+    try {
+        const auto path = writeScratch("fuzz.usdz", bytes);
+        usd::StageOptions options;
+        options.assetRoot = scratch().string();
+        auto stage = usd::Stage::open(path.string(), options);
+        scene::Scene s = usd::importStage(*stage);
+        refineSmallMeshes(s);
+    } catch (const InputError&) {
+    }
+    return 0;
+}
+
+}  // namespace heliograph::fuzz
+
+HELIOGRAPH_FUZZ_ENTRY(usdz)
