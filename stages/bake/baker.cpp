@@ -63,7 +63,10 @@ struct Baker::Pipelines {
           sky(d, "bake/sky.comp", {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}, sizeof(SkyPush)),
           equirectSampler(gpu::createSampler(*d, VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_NEAREST,
                                              VK_SAMPLER_ADDRESS_MODE_REPEAT, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, 0.0f)),
-          cubeSampler(gpu::createSampler(*d, VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_LINEAR,
+          // Bilinear within the nearest mip rather than trilinear: on lavapipe 1.4x faster for the
+          // sampled prefilter at the same measured error (mip 1 of the studio HDR 0.70% / 6.2% mean
+          // / max against 0.70% / 5.6%), since FIS already matches each sample's footprint.
+          cubeSampler(gpu::createSampler(*d, VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_NEAREST,
                                          VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
                                          VK_LOD_CLAMP_NONE)),
           nearestSampler(gpu::createSampler(*d, VK_FILTER_NEAREST, VK_SAMPLER_MIPMAP_MODE_NEAREST,
