@@ -185,12 +185,7 @@ Command registerBake(CLI::App& app) {
                                              e["roughness"].get<double>(), 100 * e["mean_relative"].get<double>(),
                                              100 * e["max_relative"].get<double>());
         }
-        if (device->validationErrors()) {
-            std::fprintf(stderr, "heliograph: %llu Vulkan validation errors\n",
-                         (unsigned long long)device->validationErrors());
-            return 1;
-        }
-        return 0;
+        return gpuExitStatus(*device);
     };
 }
 

@@ -264,12 +264,7 @@ Command registerRender(CLI::App& app) {
                                      s.frames, a->scene, s.width, s.height, renderer.effectiveMsaa(s.msaa), envSource,
                                      a->output, device->info().name, wall);
         }
-        if (device->validationErrors()) {
-            std::fprintf(stderr, "heliograph: %llu Vulkan validation errors\n",
-                         (unsigned long long)device->validationErrors());
-            return 1;
-        }
-        return 0;
+        return gpuExitStatus(*device);
     };
 }
 

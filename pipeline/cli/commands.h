@@ -7,6 +7,10 @@
 #include <functional>
 #include <memory>
 
+namespace heliograph::gpu {
+class Device;
+}
+
 namespace heliograph::cli {
 
 using Command = std::function<int()>;
@@ -17,6 +21,9 @@ struct GpuOptions {
     bool validation = false;
 };
 void addGpuOptions(CLI::App& cmd, GpuOptions& options);
+// The exit status of a GPU command that got this far: 1 if the validation layers reported errors
+// (printed once on stderr), else 0.
+int gpuExitStatus(const gpu::Device& device);
 
 Command registerBake(CLI::App& app);
 Command registerDoctor(CLI::App& app);
