@@ -52,7 +52,9 @@ float maxValue(const HostTexture& t, std::uint64_t* nonFinite) {
     float m = 0.0f;
     std::uint64_t bad = 0;
     for (const auto& level : t.levels)
-        for (float v : level) {
+        for (std::size_t i = 0; i < level.size(); ++i) {
+            if (t.channels == 4 && i % 4 == 3) continue;  // alpha is always 1: not radiance
+            float v = level[i];
             if (!std::isfinite(v))
                 ++bad;
             else

@@ -15,7 +15,7 @@ glm::dvec3 sampleCube(const HostTexture& cube, std::uint32_t mip, const glm::dve
 glm::dvec3 cubeTexelAt(const HostTexture& cube, std::uint32_t mip, const glm::dvec3& d);
 // Resamples one mip of a cube into a width x (width / 2) RGB lat-long image (row 0 = top).
 std::vector<float> cubeToLatLong(const HostTexture& cube, std::uint32_t mip, std::uint32_t width);
-// Largest finite channel value over every level, and the count of non-finite values.
+// Largest finite colour value over every level (alpha excluded), and the count of non-finite ones.
 float maxValue(const HostTexture& t, std::uint64_t* nonFinite = nullptr);
 
 }  // namespace heliograph::bake
