@@ -160,8 +160,10 @@ Command registerBake(CLI::App& app) {
             auto start = std::chrono::steady_clock::now();
             bake::HostTexture src = baker.readback(*result.source);
             bake::reference::LatLong ll{src.width, src.height, std::move(src.levels[0])};
-            auto errors = bake::estimateErrors(baker, result, s, ll);
-            extra["error_estimate"] = bake::errorsJson(errors, 512);
+            // A 256-wide reference: 1.4 degree pixels resolve even the r = 0.25 lobe (7 degrees) and
+            // cost a quarter of a 512-wide one.
+            auto errors = bake::estimateErrors(baker, result, s, ll, 48, 256);
+            extra["error_estimate"] = bake::errorsJson(errors, 256);
             extra["error_estimate"]["wall_ms"] =
                 std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         }
