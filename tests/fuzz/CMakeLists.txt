@@ -13,7 +13,7 @@ set(HELIOGRAPH_FUZZ_TARGETS usda usdz gltf latlong ktx2)
 set(_libs_usda heliograph_usd heliograph_subdivide)
 set(_libs_usdz heliograph_usd heliograph_subdivide)
 set(_libs_gltf heliograph_gltf heliograph_subdivide)
-set(_libs_latlong heliograph_image)
+set(_libs_latlong heliograph_image OpenImageIO::OpenImageIO)
 set(_libs_ktx2 heliograph_ktx2)
 
 foreach(t IN LISTS HELIOGRAPH_FUZZ_TARGETS)

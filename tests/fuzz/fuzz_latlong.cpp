@@ -6,9 +6,23 @@
 #include "pipeline/core/error.h"
 #include "tests/fuzz/fuzz_support.h"
 
+#include <OpenImageIO/imageio.h>
+
 namespace heliograph::fuzz {
 
 int latlong(const std::uint8_t* data, std::size_t size) {
+    // One thread: OpenImageIO's and OpenEXR's pools cost more than a tiny image takes to decode.
+    // No fallback readers: when the .hdr/.exr reader refuses a mutated file, OpenImageIO would try
+    // every other format (LibRaw alone costs ~25 ms an attempt); those readers are Debian's
+    // uninstrumented code, invisible to the fuzzer's coverage and to ASan, so trying them only
+    // slows the search through our own wrapper (~40 -> several hundred execs/s).
+    static const bool once = [] {
+        OIIO::attribute("threads", 1);
+        OIIO::attribute("exr_threads", 1);
+        OIIO::attribute("try_all_readers", 0);
+        return true;
+    }();
+    (void)once;
     const std::string_view bytes = asText(data, size);
     const bool exr = bytes.substr(0, 4) == std::string_view("\x76\x2f\x31\x01", 4);
     image::LoadLimits limits;

@@ -20,6 +20,7 @@ heliograph_test(heliograph_fuzz_regression_tests
   SOURCES fuzz_regression_test.cpp ${_fuzz}/fuzz_support.cpp ${_fuzz}/fuzz_usda.cpp ${_fuzz}/fuzz_usdz.cpp
           ${_fuzz}/fuzz_gltf.cpp ${_fuzz}/fuzz_latlong.cpp ${_fuzz}/fuzz_ktx2.cpp bad_files.cpp
   LIBS heliograph_usd heliograph_gltf heliograph_image heliograph_ktx2 heliograph_subdivide heliograph_core
+       OpenImageIO::OpenImageIO
   LABELS unit)
 target_compile_definitions(heliograph_fuzz_regression_tests PRIVATE
   HELIOGRAPH_FUZZ_REGRESSIONS_DIR="${_fuzz}/regressions")
