@@ -3,7 +3,7 @@
 #include "stages/bake/cube_math.h"
 #include "stages/bake/host_cube.h"
 #include "stages/bake/reference.h"
-#include "tests/support/gpu_fixture.h"
+#include "tests/stages/bake/bake_test.h"
 
 #include <cmath>
 #include <cstring>
@@ -15,24 +15,9 @@ using namespace bake::reference;
 
 using bake::BakeSettings;
 
-BakeSettings smallSettings() {
-    BakeSettings s;
-    s.cubeSize = 64;
-    s.irradianceSize = 16;
-    s.irradianceSamples = 512;
-    s.prefilterSamples = 256;
-    s.lutSize = 32;
-    s.lutSamples = 16;
-    return s;
-}
+BakeSettings smallSettings() { return smallBakeSettings(); }
 
-class BakePasses : public GpuTest {
-protected:
-    bake::BakeResult bakeImage(const LatLong& l, const BakeSettings& s) {
-        auto lut = baker().bakeBrdfLut(s, nullptr);
-        return baker().bakeLatLong(l.rgba.data(), l.width, l.height, s, lut, "test");
-    }
-};
+class BakePasses : public BakeTest {};
 
 // L = 1 everywhere: E/pi = 1 and every prefiltered mip = 1 (the weights are normalised), for
 // both the default method and the seed's.

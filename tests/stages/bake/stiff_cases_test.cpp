@@ -5,7 +5,7 @@
 #include "stages/bake/host_cube.h"
 #include "stages/bake/reference.h"
 #include "pipeline/core/error.h"
-#include "tests/support/gpu_fixture.h"
+#include "tests/stages/bake/bake_test.h"
 
 #include <cmath>
 #include <cstring>
@@ -17,22 +17,11 @@ namespace {
 using namespace bake::reference;
 using bake::BakeSettings;
 
-BakeSettings small() {
-    BakeSettings s;
-    s.cubeSize = 64;
-    s.irradianceSize = 16;
-    s.prefilterSamples = 256;
-    s.lutSize = 16;
-    s.lutSamples = 8;
-    return s;
-}
+BakeSettings small() { return smallBakeSettings(); }
 
-class StiffCases : public GpuTest {
+class StiffCases : public BakeTest {
 protected:
-    bake::BakeResult bake(const LatLong& l, const BakeSettings& s = small()) {
-        auto lut = baker().bakeBrdfLut(s, nullptr);
-        return baker().bakeLatLong(l.rgba.data(), l.width, l.height, s, lut, "test");
-    }
+    bake::BakeResult bake(const LatLong& l, const BakeSettings& s = small()) { return bakeImage(l, s); }
     void expectFinite(const bake::BakeResult& r) {
         for (const auto* t : {r.environment->env_cube.get(), r.environment->irradiance.get(), r.environment->prefiltered.get()}) {
             std::uint64_t bad = 0;
