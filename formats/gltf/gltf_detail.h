@@ -18,6 +18,8 @@ struct Context {
     const tinygltf::Model* model = nullptr;
     scene::Scene* scene = nullptr;
     std::map<int, std::vector<std::uint8_t>> embeddedImages;  // image index → encoded bytes
+    std::filesystem::path assetRoot;  // external files must resolve inside it
+    bool allowOutsideRoot = false;
 };
 
 [[noreturn]] void fail(const Context& ctx, const std::string& what);

@@ -109,10 +109,35 @@ void checkGlbContainer(const Context& ctx, const std::vector<unsigned char>& b) 
     }
 }
 
+// tinygltf reads external buffers and images through this: a uri such as "../../etc/passwd" that
+// resolves outside the asset root is refused before any byte is read.
+struct RootedFs {
+    const Context* ctx;
+    std::string refused;  // the first path refused, for the error message
+};
+
+bool readInsideRoot(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
+    auto* fs = static_cast<RootedFs*>(user);
+    if (!fs->ctx->allowOutsideRoot) {
+        std::filesystem::path p = std::filesystem::weakly_canonical(path);
+        std::filesystem::path root = std::filesystem::weakly_canonical(fs->ctx->assetRoot);
+        auto rel = p.lexically_relative(root);
+        if (rel.empty() || *rel.begin() == "..") {
+            if (fs->refused.empty()) fs->refused = path;
+            if (err) *err = "'" + path + "' is outside the asset root " + root.string();
+            return false;
+        }
+    }
+    return tinygltf::ReadWholeFile(out, err, path, nullptr);
+}
+
 void load(Context& ctx, tinygltf::Model& model) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(ctx.file, ec)) fail(ctx, "no such file");
     tinygltf::TinyGLTF loader;
+    RootedFs rooted{&ctx, {}};
+    loader.SetFsCallbacks({&tinygltf::FileExists, &tinygltf::ExpandFilePath, &readInsideRoot, &tinygltf::WriteWholeFile,
+                           &rooted});
     ImageCapture cap{&model, &ctx.embeddedImages};
     loader.SetImageLoader(captureImage, &cap);
     std::string err, warnText;
@@ -132,6 +157,8 @@ void load(Context& ctx, tinygltf::Model& model) {
     } catch (const std::exception& e) {
         fail(ctx, std::string("not a readable glTF file: ") + e.what());
     }
+    if (!rooted.refused.empty())
+        fail(ctx, "'" + rooted.refused + "' is outside the asset root (use --allow-outside-root to read it)");
     if (!ok) fail(ctx, "not a readable glTF file: " + firstLines(err.empty() ? warnText : err));
     std::istringstream lines(warnText);
     for (std::string line; std::getline(lines, line);)
@@ -408,7 +435,7 @@ struct Walk {
 
 }  // namespace
 
-scene::Scene importGltf(const std::filesystem::path& path) {
+scene::Scene importGltf(const std::filesystem::path& path, const GltfOptions& options) {
     scene::Scene out;
     out.sourcePath = path.string();
     out.upAxis = scene::UpAxis::Y;
@@ -416,6 +443,9 @@ scene::Scene importGltf(const std::filesystem::path& path) {
     Context ctx;
     ctx.file = path;
     ctx.scene = &out;
+    ctx.assetRoot = options.assetRoot.empty() ? std::filesystem::absolute(path).parent_path()
+                                              : std::filesystem::path(options.assetRoot);
+    ctx.allowOutsideRoot = options.allowOutsideRoot;
     tinygltf::Model model;
     ctx.model = &model;
     load(ctx, model);

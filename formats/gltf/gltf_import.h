@@ -12,6 +12,13 @@ namespace heliograph::gltf {
 // Instance per (node, primitive), materials with their textures, KHR_lights_punctual lights and
 // cameras placed by their nodes. upAxis Y, metersPerUnit 1. Every accessor is bounds-checked:
 // malformed files throw InputError naming the file, never read out of range.
-scene::Scene importGltf(const std::filesystem::path& path);
+struct GltfOptions {
+    // External buffers and images must resolve inside this directory (default: the file's own);
+    // one outside is refused (InputError) unless allowOutsideRoot (--allow-outside-root).
+    std::string assetRoot;
+    bool allowOutsideRoot = false;
+};
+
+scene::Scene importGltf(const std::filesystem::path& path, const GltfOptions& options = {});
 
 }  // namespace heliograph::gltf

@@ -58,7 +58,7 @@ Command registerInspect(CLI::App& app) {
     cmd->add_option("--variant", a->variants, "variant selection SET=NAME (repeatable)");
     cmd->add_option("--asset-root", a->assetRoot,
                     "directory every USD layer and texture must resolve inside (default: the scene file's)");
-    cmd->add_flag("--allow-outside-root", a->allowOutsideRoot, "read USD assets that resolve outside the asset root");
+    cmd->add_flag("--allow-outside-root", a->allowOutsideRoot, "read USD and glTF assets that resolve outside the asset root");
     cmd->add_flag("--json", a->json, "print one JSON document");
     return [a]() {
         import::ImportOptions options;
@@ -68,6 +68,8 @@ Command registerInspect(CLI::App& app) {
                 throw InputError("--variant", "expected SET=NAME, got '" + v + "'");
             options.variantSelections[v.substr(0, eq)] = v.substr(eq + 1);
         }
+        options.assetRoot = a->assetRoot;
+        options.allowOutsideRoot = a->allowOutsideRoot;
         int level = subdivide::complexityLevel(a->complexity);
         nlohmann::json out;
         if (import::sceneFormat(a->file) == import::SceneFormat::Usd) {

@@ -25,10 +25,12 @@ scene::Scene importScene(const fs::path& path, const ImportOptions& options) {
         case SceneFormat::Usd: {
             usd::StageOptions o;
             o.variantSelections = options.variantSelections;
+            o.assetRoot = options.assetRoot;
+            o.allowOutsideRoot = options.allowOutsideRoot;
             return usd::importUsd(path, o);
         }
         case SceneFormat::Gltf:
-            return gltf::importGltf(path);
+            return gltf::importGltf(path, {options.assetRoot, options.allowOutsideRoot});
         default:
             throw InputError(path.string(), "not a scene file (expected .usda, .usd, .usdz, .gltf or .glb)");
     }

@@ -15,6 +15,8 @@ namespace heliograph::import {
 
 struct ImportOptions {
     std::map<std::string, std::string> variantSelections;  // USD --variant set=selection
+    std::string assetRoot;          // external files must resolve inside it (default: the scene's dir)
+    bool allowOutsideRoot = false;  // --allow-outside-root
 };
 
 enum class SceneFormat { Usd, Gltf, Unknown };

@@ -154,3 +154,26 @@ TEST(AssetRoot, MissingDomeTextureIsAWarning) {
 
 }  // namespace
 }  // namespace heliograph::robustness
+
+namespace heliograph::robustness {
+namespace {
+
+// glTF buffers and images follow the same rule: a uri climbing out of the file's directory is
+// refused before tinygltf reads a byte of it, unless --allow-outside-root.
+TEST(AssetRoot, GltfBufferOutsideIsRefused) {
+    Layout l;
+    const float tri[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+    writeBytes(l.dir / "buf.bin", std::string(reinterpret_cast<const char*>(tri), sizeof tri));
+    fs::path gltf = l.assets / "escape.gltf";
+    writeBytes(gltf, R"({"asset":{"version":"2.0"},"buffers":[{"uri":"../buf.bin","byteLength":36}],
+"bufferViews":[{"buffer":0,"byteLength":36}],
+"accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}],
+"meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],"nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}],"scene":0})");
+    Diagnostic d = expectInspectRefuses(gltf);
+    EXPECT_NE(d.message.find("outside the asset root"), std::string::npos) << d.message;
+    RunResult r = runHeliograph({"inspect", "--allow-outside-root", gltf.string()});
+    EXPECT_EQ(r.status, 0) << describe(r);
+}
+
+}  // namespace
+}  // namespace heliograph::robustness
