@@ -597,17 +597,29 @@ Value Parser::parseValue() {
 
 void Parser::parseNumericTupleInto(std::vector<double>& out, bool& integral, const Tok& open) {
     DepthGuard guard(*this, open);
+    // Values are separated by exactly one ',' (a trailing one is allowed): "(1 2)" is an error.
+    bool wantValue = true;
+    auto element = [&](const Tok& t) {
+        if (!wantValue) lex_.fail(t, "expected ',' or ')' between tuple values");
+        wantValue = false;
+    };
     for (;;) {
         Tok t = lex_.next();
         if (t.kind == TokKind::Number) {
+            element(t);
             out.push_back(toDouble(t.text, integral));
         } else if (t.kind == TokKind::Punct) {
             char c = t.text[0];
             if (c == ')') return;
-            if (c == ',') continue;
-            if (c == '(') { parseNumericTupleInto(out, integral, t); continue; }
+            if (c == ',') {
+                if (wantValue) unexpected(t, "a value before ','");
+                wantValue = true;
+                continue;
+            }
+            if (c == '(') { element(t); parseNumericTupleInto(out, integral, t); continue; }
             unexpected(t, "number or ')'");
         } else if (t.kind == TokKind::Ident && (t.text == "inf" || t.text == "nan")) {
+            element(t);
             integral = false;
             out.push_back(t.text == "inf" ? std::numeric_limits<double>::infinity()
                                           : std::numeric_limits<double>::quiet_NaN());
@@ -632,11 +644,19 @@ Value Parser::parseTuple(const Tok& open) {
     }
     List list;
     list.tuple = true;
+    bool wantValue = true;
     for (;;) {
         const Tok& t = lex_.peek();
         if (t.kind == TokKind::End) lex_.fail(open, "unterminated tuple: missing ')'");
         if (acceptPunct(')')) break;
-        if (acceptPunct(',')) continue;
+        if (lex_.peekPunct(',')) {
+            Tok comma = lex_.next();
+            if (wantValue) unexpected(comma, "a value before ','");
+            wantValue = true;
+            continue;
+        }
+        if (!wantValue) lex_.fail(t, "expected ',' or ')' between tuple values");
+        wantValue = false;
         list.items.push_back(parseValue());
     }
     return list;
@@ -652,9 +672,15 @@ Value Parser::parseArray(const Tok& open) {
         NumArray a;
         a.width = 0;
         std::size_t elements = 0;
+        bool wantValue = true;  // one ',' between values, as in the tuple case
+        auto element = [&](const Tok& t) {
+            if (!wantValue) lex_.fail(t, "expected ',' or ']' between array values");
+            wantValue = false;
+        };
         for (;;) {
             Tok t = lex_.next();
             if (t.kind == TokKind::Number) {
+                element(t);
                 a.data.push_back(toDouble(t.text, a.integral));
                 ++elements;
                 if (a.width == 0) a.width = 1;
@@ -662,8 +688,13 @@ Value Parser::parseArray(const Tok& open) {
             } else if (t.kind == TokKind::Punct) {
                 char c = t.text[0];
                 if (c == ']') break;
-                if (c == ',') continue;
+                if (c == ',') {
+                    if (wantValue) unexpected(t, "a value before ','");
+                    wantValue = true;
+                    continue;
+                }
                 if (c != '(') unexpected(t, "number, tuple or ']'");
+                element(t);
                 std::size_t before = a.data.size();
                 parseNumericTupleInto(a.data, a.integral, t);
                 int w = static_cast<int>(a.data.size() - before);
@@ -672,6 +703,7 @@ Value Parser::parseArray(const Tok& open) {
                     lex_.fail(t, fmt::format("tuple of {} values in an array of {}-tuples", w, a.width));
                 ++elements;
             } else if (t.kind == TokKind::Ident && (t.text == "inf" || t.text == "nan")) {
+                element(t);
                 a.integral = false;
                 a.data.push_back(t.text == "inf" ? std::numeric_limits<double>::infinity()
                                                  : std::numeric_limits<double>::quiet_NaN());
@@ -687,11 +719,19 @@ Value Parser::parseArray(const Tok& open) {
         return a;
     }
     List list;
+    bool wantValue = true;
     for (;;) {
         const Tok& t = lex_.peek();
         if (t.kind == TokKind::End) lex_.fail(open, "unterminated array: missing ']'");
         if (acceptPunct(']')) break;
-        if (acceptPunct(',')) continue;
+        if (lex_.peekPunct(',')) {
+            Tok comma = lex_.next();
+            if (wantValue) unexpected(comma, "a value before ','");
+            wantValue = true;
+            continue;
+        }
+        if (!wantValue) lex_.fail(t, "expected ',' or ']' between array values");
+        wantValue = false;
         list.items.push_back(parseValue());
     }
     return list;

@@ -184,6 +184,15 @@ TEST(usdParser, ErrorWrongValueType) {
     expectError("#usda 1.0\ndef \"A\" {\n    point3f[] p = [1, 2]\n}\n", 3, 19, "wrong value type");
 }
 
+// Values in arrays and tuples are separated by one ','; a trailing ',' is accepted.
+TEST(usdParser, ErrorMissingOrDoubledComma) {
+    expectError("#usda 1.0\ndef \"A\" {\n    int[] i = [1 2]\n}\n", 3, 18, "between array values");
+    expectError("#usda 1.0\ndef \"A\" {\n    double3 v = (1 2 3)\n}\n", 3, 20, "between tuple values");
+    expectError("#usda 1.0\ndef \"A\" {\n    string[] s = [\"a\" \"b\"]\n}\n", 3, 23, "between array values");
+    expectError("#usda 1.0\ndef \"A\" {\n    int[] i = [1,, 2]\n}\n", 3, 18, "a value before ','");
+    EXPECT_NO_THROW(parseUsda("#usda 1.0\ndef \"A\" {\n    int[] i = [1, 2,]\n}\n", "trailing.usda"));
+}
+
 TEST(usdParser, ErrorBadToken) {
     expectError("#usda 1.0\ndef \"A\" {\n    int x = 1 $\n}\n", 3, 15, "unexpected character '$'");
     expectError("#usda 1.0\nfoo \"A\" {}\n", 2, 1, "unexpected 'foo'");
