@@ -53,6 +53,9 @@ void writeExr(const std::filesystem::path& path, const FloatImage& image) {
     OIIO::ImageSpec spec(image.width, image.height, image.channels, OIIO::TypeDesc::FLOAT);
     if (image.channels == 1) spec.channelnames = {"Y"};
     spec.attribute("compression", "zip");
+    // OpenImageIO stamps EXRs with the write time unless DateTime is given; a fixed (empty) value
+    // keeps identical images byte-identical, which content-addressed caching relies on.
+    spec.attribute("DateTime", "");
     encodeAndWrite(path, "openexr", spec, image.pixels.data());
 }
 

@@ -1,6 +1,7 @@
 #!/bin/sh
-# Two heliograph processes on one cache build each key once; kill -9 at random moments leaves
-# the cache consistent: the next run completes and `cache verify` passes.
+# Two heliograph processes on one cache build each key once; kill -9 at four moments leaves the
+# cache consistent: the next run completes, `cache verify` passes and the outputs equal a clean
+# run's.
 #   cache_safety_test.sh HELIOGRAPH SOURCE_DIR
 set -eu
 heliograph=$1 src=$2
@@ -42,4 +43,14 @@ done
 "$heliograph" run "$src/examples/showroom" --out "$tmp/o3" --cache "$tmp/k" $flags --frames 3 > /dev/null 2>&1
 "$heliograph" cache verify --cache "$tmp/k"
 test -z "$(ls "$tmp/k/tmp")"
+
+# What survived the kills equals a clean run's output, byte for byte (frames, contact sheets,
+# USD layers; report.json and index.html carry timings and are not compared).
+"$heliograph" run "$src/examples/showroom" --out "$tmp/clean" --cache "$tmp/fresh" $flags --frames 3 > /dev/null 2>&1
+for scene in "$tmp/clean"/*/; do
+  name=$(basename "$scene")
+  for f in $(cd "$scene" && find . -type f \( -name '*.png' -o -name '*.usda' \) | sort); do
+    cmp -s "$scene/$f" "$tmp/o3/$name/$f" || { echo "after kill -9: $name/$f differs from a clean run"; exit 1; }
+  done
+done
 echo ok

@@ -1,7 +1,9 @@
 // writeExr / writePng / readImage: exact round trips, the requested encoding, atomic writes.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <thread>
 #include <limits>
 
 #include <OpenImageIO/imageio.h>
@@ -55,6 +57,17 @@ TEST(ImageWriters, ExrIsFloatZipAndAtomic) {
     EXPECT_EQ(in->spec().format, OIIO::TypeDesc::FLOAT);
     EXPECT_EQ(in->spec().get_string_attribute("compression"), "zip");
     EXPECT_EQ(in->spec().channelnames, (std::vector<std::string>{"R", "G", "B", "A"}));
+}
+
+// Identical pixels give identical files whenever they are written: no write-time stamp (OpenEXR's
+// DateTime) may reach the bytes, since outputs and cache entries are compared by content.
+TEST(ImageWriters, ExrBytesDoNotDependOnWhenTheyWereWritten) {
+    auto dir = heliograph::test::scratchDir();
+    FloatImage img = test::makeImage(16, 8, 3, [](int x, int y, int c) { return float(x + 10 * y + 100 * c); });
+    writeExr(dir / "a.exr", img);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1100));  // DateTime has 1 s resolution
+    writeExr(dir / "b.exr", img);
+    EXPECT_EQ(test::readBytes(dir / "a.exr"), test::readBytes(dir / "b.exr"));
 }
 
 TEST(ImageWriters, FormatDoesNotDependOnTheExtension) {
