@@ -60,6 +60,9 @@ std::shared_ptr<const UsdzPackage> UsdzPackage::fromBytes(std::string bytes, con
         if (local + 30 > d.size() || le32(d, local) != 0x04034b50) bad(fmt::format("member '{}' has no local header", name));
         std::uint64_t dataOffset = local + 30 + le16(d, local + 26) + le16(d, local + 28);
         if (dataOffset + usize > d.size()) bad(fmt::format("member '{}' runs past the end of the file", name));
+        // Names are stored as find() looks them up: without a leading "./" (a member indexed as
+        // "./a.usda" could otherwise never be found; the fuzzer's invariant caught it).
+        while (name.substr(0, 2) == "./") name.erase(0, 2);
         pkg->members_.push_back({name, dataOffset, usize});
     }
     // "The first file" means first in the archive, which is the lowest data offset.
@@ -70,7 +73,7 @@ std::shared_ptr<const UsdzPackage> UsdzPackage::fromBytes(std::string bytes, con
 }
 
 const ZipMember* UsdzPackage::find(std::string_view name) const {
-    if (name.substr(0, 2) == "./") name.remove_prefix(2);
+    while (name.substr(0, 2) == "./") name.remove_prefix(2);
     for (const auto& m : members_)
         if (m.name == name) return &m;
     return nullptr;

@@ -9,6 +9,7 @@
 #   env: HELIOGRAPH_FUZZ_WORK  work directory (default build-fuzz/fuzz-work; corpora grow there)
 #        HELIOGRAPH_SHARED_DIR shared/ folder (default ../shared next to the repository)
 #        HELIOGRAPH_FUZZ_NO_BUILD=1  skip the configure/build step
+#        HELIOGRAPH_FUZZ_SEED=N  libFuzzer -seed (default: random)
 set -uo pipefail
 cd "$(dirname "$0")/../.."
 root=$(pwd)
@@ -62,6 +63,8 @@ for t in "${targets[@]}"; do
   log=$work/$t/fuzz.log
   args=(-max_total_time="$seconds" -timeout=10 -rss_limit_mb=2560 -max_len="${maxlen[$t]}"
         -print_final_stats=1 -artifact_prefix="$work/$t/artifacts/")
+  # HELIOGRAPH_FUZZ_SEED fixes libFuzzer's random seed (CI sets it, so a red run can be replayed).
+  [[ -n ${HELIOGRAPH_FUZZ_SEED:-} ]] && args+=(-seed="$HELIOGRAPH_FUZZ_SEED")
   [[ -n ${dict[$t]:-} ]] && args+=(-dict="$root/tests/fuzz/${dict[$t]}")
   echo "== fuzz_$t for ${seconds}s (seeds: $(ls "$work/$t/seeds" | wc -l), log: $log)"
   ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=0:abort_on_error=0} \
