@@ -67,8 +67,9 @@ Command registerBake(CLI::App& app) {
     cmd->add_option("--prefilter", a->prefilterMethod,
                     "sampled (filtered importance sampling; default) | hybrid (exact sums where roughness >= 0.5)")
         ->check(CLI::IsMember({"sampled", "hybrid"}));
-    cmd->add_option("--irradiance", a->irradianceMethod, "exact (sum over the 32^2 mip; default) | sampled")
-        ->check(CLI::IsMember({"exact", "sampled"}));
+    cmd->add_option("--irradiance", a->irradianceMethod,
+                    "exact (sum over the 32^2 mip; default) | sampled | sh (3-band spherical harmonics, deringed)")
+        ->check(CLI::IsMember({"exact", "sampled", "sh"}));
     auto* light = cmd->add_option("--light-texels", a->s.maxLightTexels,
                                   "bright texels summed exactly in sampled mips (default 1024; 0 = off)");
     auto* inten = cmd->add_option("--intensity", a->s.intensity, "radiance multiplier (1)");
@@ -101,8 +102,9 @@ Command registerBake(CLI::App& app) {
         if (!a->prefilterMethod.empty())
             s.prefilterMethod = a->prefilterMethod == "hybrid" ? bake::PrefilterMethod::Hybrid : bake::PrefilterMethod::Sampled;
         if (!a->irradianceMethod.empty())
-            s.irradianceMethod =
-                a->irradianceMethod == "exact" ? bake::IrradianceMethod::Exact : bake::IrradianceMethod::Sampled;
+            s.irradianceMethod = a->irradianceMethod == "exact" ? bake::IrradianceMethod::Exact
+                                 : a->irradianceMethod == "sh"  ? bake::IrradianceMethod::SphericalHarmonics
+                                                                : bake::IrradianceMethod::Sampled;
         if (!a->lutMethod.empty()) {
             s.lutMethod = parseLutMethod(a->lutMethod);
             if (!lsamp->count()) s.lutSamples = bake::BakeSettings::defaultLutSamples(s.lutMethod);

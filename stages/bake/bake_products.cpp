@@ -86,7 +86,9 @@ json settingsJson(const BakeSettings& s, const BakePlan& plan) {
             {"lut_samples", s.lutSamples},
             {"lut_method", s.lutMethod == LutMethod::Quadrature ? "quadrature" : "sampled"},
             {"filtered_importance_sampling", s.filteredImportanceSampling},
-            {"irradiance_method", s.irradianceMethod == IrradianceMethod::Exact ? "exact" : "sampled"},
+            {"irradiance_method", s.irradianceMethod == IrradianceMethod::Exact                ? "exact"
+                                  : s.irradianceMethod == IrradianceMethod::SphericalHarmonics ? "sh"
+                                                                                              : "sampled"},
             {"irradiance_source_size", s.irradianceSourceSize},
             {"prefilter_method", s.prefilterMethod == PrefilterMethod::Hybrid ? "hybrid" : "sampled"},
             {"exact_output_max", s.maxExactOutputSize},

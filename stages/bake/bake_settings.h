@@ -11,7 +11,8 @@ namespace heliograph::bake {
 enum class LutMethod { Sampled, Quadrature };
 // Sampled: cosine-weighted Hammersley samples (the seed). Exact: a sum over every texel of a low
 // mip with exact solid angles (shaders/bake/convolve_exact.comp).
-enum class IrradianceMethod { Sampled, Exact };
+// SphericalHarmonics: 3-band SH of the 32^2 mip, deringed (spherical_harmonics.h), on the CPU.
+enum class IrradianceMethod { Sampled, Exact, SphericalHarmonics };
 // Sampled: GGX filtered importance sampling at every mip (of the residual cube when bright texels
 // are extracted). Hybrid (default): an exact sum over a 32^2 mip of the residual (plus the bright
 // texels) where the lobe is wide enough and the mip at most maxExactOutputSize, sampling

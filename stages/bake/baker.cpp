@@ -7,6 +7,7 @@
 #include "shaders/common/bake_interface.h"
 #include "stages/bake/light_extraction.h"
 #include "stages/bake/sample_tables.h"
+#include "stages/bake/spherical_harmonics.h"
 
 #include <Imath/half.h>
 #include <fmt/format.h>
@@ -204,7 +205,23 @@ BakeResult Baker::bakeTexture(std::shared_ptr<const gpu::Texture> equirect, cons
 
     // Pass 2: irradiance.
     auto irradiance = pool_->allocCubemap(settings.irradianceSize, kWorkFormat, 1, kCubeUsage);
-    if (settings.irradianceMethod == IrradianceMethod::Exact) {
+    if (settings.irradianceMethod == IrradianceMethod::SphericalHarmonics) {
+        auto start = std::chrono::steady_clock::now();
+        std::uint32_t q = std::min(settings.irradianceSourceSize, size), srcMip = 0;
+        while ((size >> srcMip) > q) ++srcMip;
+        Sh9 sh = projectSh9(readbackLevel(*env, srcMip, kGeneral), q);
+        std::vector<float> texels = irradianceCubeSh9(sh, settings.irradianceSize, deringingWindow(sh));
+        gpu::Buffer staging(device_, texels.size() * sizeof(float), VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
+        std::memcpy(staging.mapped(), texels.data(), texels.size() * sizeof(float));
+        device_->submitAndWait([&](VkCommandBuffer cmd) {
+            gpu::imageBarrier(cmd, *irradiance, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
+            gpu::copyBufferToTexture(cmd, staging, 0, *irradiance, 0);
+            gpu::imageBarrier(cmd, *irradiance, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, kGeneral);
+        });
+        // CPU work: the "GPU" time reported is the wall time, so the report compares like with like.
+        double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        result.passes.push_back(PassTiming{"irradiance", ms, ms});
+    } else if (settings.irradianceMethod == IrradianceMethod::Exact) {
         std::uint32_t q = std::min(settings.irradianceSourceSize, size);
         result.passes.push_back(
             runExact("irradiance", *residualEnv, q, *irradiance, 0, false, 0.0f, *lightBuf, bright.count(),

@@ -71,6 +71,9 @@ std::vector<Config> configurations(bool quick) {
     plainExact.s.maxLightTexels = 0;
     plainExact.s.maxExactOutputSize = 4096;
     out.push_back(plainExact);
+    Config sh{"irradiance SH9", BakeSettings{}, "SH9 (deringed)", "", "", false};
+    sh.s.irradianceMethod = bake::IrradianceMethod::SphericalHarmonics;
+    out.push_back(sh);
     Config low{"irradiance 16^2", BakeSettings{}, "exact sum + bright texels", "", "supersampled", false};
     low.s.irradianceSourceSize = 16;
     low.s.equirectSubsamples = 8;
