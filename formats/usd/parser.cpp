@@ -89,6 +89,8 @@ private:
     Value parseNumberToken(const Tok& t);
     Value parseArray(const Tok& open);
     Value parseTuple(const Tok& open);
+    // The items of a non-numeric array or tuple up to `close`, after its opening token.
+    List parseValueList(const Tok& open, char close, const char* what);
     void parseNumericTupleInto(std::vector<double>& out, bool& integral, const Tok& open);
     Value parseDictionary(const Tok& open);
     Value parseTimeSamples(const Tok& open);
@@ -128,6 +130,25 @@ void Parser::unexpected(const Tok& t, const char* expected) {
     if (t.kind == TokKind::End) lex_.fail(t, fmt::format("unexpected end of file, expected {}", expected));
     lex_.fail(t, fmt::format("unexpected '{}', expected {}", t.text, expected));
 }
+
+namespace {
+// Values in an array or tuple are separated by exactly one ','; a trailing one is allowed:
+// "[1 2]" and "[1,, 2]" are errors. One instance tracks one list.
+struct ListSeparators {
+    const Lexer& lex;
+    char close;        // ']' or ')'
+    const char* what;  // "array" or "tuple"
+    bool wantValue = true;
+    void value(const Tok& t) {
+        if (!wantValue) lex.fail(t, fmt::format("expected ',' or '{}' between {} values", close, what));
+        wantValue = false;
+    }
+    void comma(const Tok& t) {
+        if (wantValue) lex.fail(t, "unexpected ',', expected a value before ','");
+        wantValue = true;
+    }
+};
+}  // namespace
 
 Tok Parser::expectPunct(char c, const char* context) {
     Tok t = lex_.next();
@@ -597,29 +618,23 @@ Value Parser::parseValue() {
 
 void Parser::parseNumericTupleInto(std::vector<double>& out, bool& integral, const Tok& open) {
     DepthGuard guard(*this, open);
-    // Values are separated by exactly one ',' (a trailing one is allowed): "(1 2)" is an error.
-    bool wantValue = true;
-    auto element = [&](const Tok& t) {
-        if (!wantValue) lex_.fail(t, "expected ',' or ')' between tuple values");
-        wantValue = false;
-    };
+    ListSeparators sep{lex_, ')', "tuple"};
     for (;;) {
         Tok t = lex_.next();
         if (t.kind == TokKind::Number) {
-            element(t);
+            sep.value(t);
             out.push_back(toDouble(t.text, integral));
         } else if (t.kind == TokKind::Punct) {
             char c = t.text[0];
             if (c == ')') return;
             if (c == ',') {
-                if (wantValue) unexpected(t, "a value before ','");
-                wantValue = true;
+                sep.comma(t);
                 continue;
             }
-            if (c == '(') { element(t); parseNumericTupleInto(out, integral, t); continue; }
+            if (c == '(') { sep.value(t); parseNumericTupleInto(out, integral, t); continue; }
             unexpected(t, "number or ')'");
         } else if (t.kind == TokKind::Ident && (t.text == "inf" || t.text == "nan")) {
-            element(t);
+            sep.value(t);
             integral = false;
             out.push_back(t.text == "inf" ? std::numeric_limits<double>::infinity()
                                           : std::numeric_limits<double>::quiet_NaN());
@@ -642,23 +657,8 @@ Value Parser::parseTuple(const Tok& open) {
         a.width = static_cast<int>(a.data.size());
         return a;
     }
-    List list;
+    List list = parseValueList(open, ')', "tuple");
     list.tuple = true;
-    bool wantValue = true;
-    for (;;) {
-        const Tok& t = lex_.peek();
-        if (t.kind == TokKind::End) lex_.fail(open, "unterminated tuple: missing ')'");
-        if (acceptPunct(')')) break;
-        if (lex_.peekPunct(',')) {
-            Tok comma = lex_.next();
-            if (wantValue) unexpected(comma, "a value before ','");
-            wantValue = true;
-            continue;
-        }
-        if (!wantValue) lex_.fail(t, "expected ',' or ')' between tuple values");
-        wantValue = false;
-        list.items.push_back(parseValue());
-    }
     return list;
 }
 
@@ -672,15 +672,11 @@ Value Parser::parseArray(const Tok& open) {
         NumArray a;
         a.width = 0;
         std::size_t elements = 0;
-        bool wantValue = true;  // one ',' between values, as in the tuple case
-        auto element = [&](const Tok& t) {
-            if (!wantValue) lex_.fail(t, "expected ',' or ']' between array values");
-            wantValue = false;
-        };
+        ListSeparators sep{lex_, ']', "array"};
         for (;;) {
             Tok t = lex_.next();
             if (t.kind == TokKind::Number) {
-                element(t);
+                sep.value(t);
                 a.data.push_back(toDouble(t.text, a.integral));
                 ++elements;
                 if (a.width == 0) a.width = 1;
@@ -689,12 +685,11 @@ Value Parser::parseArray(const Tok& open) {
                 char c = t.text[0];
                 if (c == ']') break;
                 if (c == ',') {
-                    if (wantValue) unexpected(t, "a value before ','");
-                    wantValue = true;
+                    sep.comma(t);
                     continue;
                 }
                 if (c != '(') unexpected(t, "number, tuple or ']'");
-                element(t);
+                sep.value(t);
                 std::size_t before = a.data.size();
                 parseNumericTupleInto(a.data, a.integral, t);
                 int w = static_cast<int>(a.data.size() - before);
@@ -703,7 +698,7 @@ Value Parser::parseArray(const Tok& open) {
                     lex_.fail(t, fmt::format("tuple of {} values in an array of {}-tuples", w, a.width));
                 ++elements;
             } else if (t.kind == TokKind::Ident && (t.text == "inf" || t.text == "nan")) {
-                element(t);
+                sep.value(t);
                 a.integral = false;
                 a.data.push_back(t.text == "inf" ? std::numeric_limits<double>::infinity()
                                                  : std::numeric_limits<double>::quiet_NaN());
@@ -718,20 +713,21 @@ Value Parser::parseArray(const Tok& open) {
         if (a.width == 0) a.width = 1;
         return a;
     }
+    return parseValueList(open, ']', "array");
+}
+
+List Parser::parseValueList(const Tok& open, char close, const char* what) {
     List list;
-    bool wantValue = true;
+    ListSeparators sep{lex_, close, what};
     for (;;) {
         const Tok& t = lex_.peek();
-        if (t.kind == TokKind::End) lex_.fail(open, "unterminated array: missing ']'");
-        if (acceptPunct(']')) break;
+        if (t.kind == TokKind::End) lex_.fail(open, fmt::format("unterminated {}: missing '{}'", what, close));
+        if (acceptPunct(close)) break;
         if (lex_.peekPunct(',')) {
-            Tok comma = lex_.next();
-            if (wantValue) unexpected(comma, "a value before ','");
-            wantValue = true;
+            sep.comma(lex_.next());
             continue;
         }
-        if (!wantValue) lex_.fail(t, "expected ',' or ']' between array values");
-        wantValue = false;
+        sep.value(t);
         list.items.push_back(parseValue());
     }
     return list;
