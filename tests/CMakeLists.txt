@@ -1,7 +1,7 @@
 include(GoogleTest)
 
 # Small helpers every test may use: where shared/ is, a scratch directory, the GPU fixture.
-add_library(heliograph_test_support STATIC support/test_paths.cpp)
+add_library(heliograph_test_support STATIC support/test_paths.cpp support/test_bytes.cpp)
 target_include_directories(heliograph_test_support PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_definitions(heliograph_test_support PRIVATE
   HELIOGRAPH_SHARED_DIR="${HELIOGRAPH_SHARED_DIR}"

@@ -11,15 +11,6 @@ namespace heliograph::robustness {
 
 namespace fs = std::filesystem;
 
-void writeBytes(const fs::path& path, const std::string& bytes) {
-    std::ofstream(path, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-}
-
-std::string readBytes(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
 void writePrefix(const fs::path& from, const fs::path& to, std::size_t count) {
     std::string b = readBytes(from);
     writeBytes(to, b.substr(0, std::min(count, b.size())));
@@ -212,18 +203,6 @@ std::string usdzArchive(const std::vector<std::pair<std::string, std::string>>& 
     le32(out, cdOffset);
     le16(out, 0);
     return out;
-}
-
-std::string garbage(std::size_t count, unsigned seed) {
-    std::string bytes(count, '\0');
-    unsigned state = seed | 1u;
-    for (char& b : bytes) {
-        state ^= state << 13;
-        state ^= state >> 17;
-        state ^= state << 5;
-        b = static_cast<char>(state >> 24);
-    }
-    return bytes;
 }
 
 }  // namespace heliograph::robustness

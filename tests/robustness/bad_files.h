@@ -8,10 +8,12 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/test_bytes.h"
+
 namespace heliograph::robustness {
 
-void writeBytes(const std::filesystem::path& path, const std::string& bytes);
-std::string readBytes(const std::filesystem::path& path);
+using test::readBytes;
+using test::writeBytes;
 // The first `count` bytes of `path`, written to `to`.
 void writePrefix(const std::filesystem::path& from, const std::filesystem::path& to, std::size_t count);
 
@@ -64,6 +66,6 @@ std::string usdaMesh(const std::string& points, const std::string& counts, const
 std::string usdzArchive(const std::vector<std::pair<std::string, std::string>>& members);
 
 // Deterministic pseudo-random bytes (xorshift).
-std::string garbage(std::size_t count, unsigned seed);
+inline std::string garbage(std::size_t count, unsigned seed) { return test::garbageBytes(count, seed); }
 
 }  // namespace heliograph::robustness

@@ -2,6 +2,8 @@
 // hand, raw bytes, truncated copies.
 #pragma once
 
+#include "tests/support/test_bytes.h"
+
 #include <cstddef>
 #include <filesystem>
 #include <string>
@@ -28,13 +30,12 @@ FloatImage makeImage(int width, int height, int channels, F f) {
 // Writes an RGB image as Radiance .hdr through OpenImageIO (RLE for widths 8..32767).
 void writeHdr(const std::filesystem::path& path, const FloatImage& rgb);
 
-void writeBytes(const std::filesystem::path& path, const std::string& bytes);
-std::string readBytes(const std::filesystem::path& path);
+using heliograph::test::readBytes;
+using heliograph::test::writeBytes;
 
 // Keeps the first `fraction` of the file's bytes.
 void truncateFile(const std::filesystem::path& path, double fraction);
 
-// Deterministic pseudo-random bytes (xorshift), for "garbage" files.
-std::string garbageBytes(std::size_t count, unsigned seed);
+using heliograph::test::garbageBytes;
 
 }  // namespace heliograph::image::test
