@@ -12,12 +12,6 @@ target_link_libraries(heliograph_test_support PUBLIC GTest::gtest)
 add_library(heliograph_gpu_test_support STATIC support/gpu_fixture.cpp)
 target_link_libraries(heliograph_gpu_test_support PUBLIC heliograph_test_support heliograph_bake)
 
-# Runs the built CLI (tests/support/run_cli.h).
-add_library(heliograph_cli_test_support STATIC support/run_cli.cpp)
-target_link_libraries(heliograph_cli_test_support PUBLIC heliograph_test_support)
-target_compile_definitions(heliograph_cli_test_support PRIVATE HELIOGRAPH_BINARY="$<TARGET_FILE:heliograph>")
-add_dependencies(heliograph_cli_test_support heliograph)
-
 # heliograph_test(name SOURCES ... LIBS ... [LABELS ...])
 # Every test case is its own ctest entry; Vulkan tests run under the validation layers.
 function(heliograph_test name)

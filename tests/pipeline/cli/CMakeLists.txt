@@ -1,4 +1,4 @@
 heliograph_test(heliograph_bake_cli_tests
   SOURCES bake_cli_test.cpp
-  LIBS heliograph_cli_test_support heliograph_ktx2 heliograph_image nlohmann_json::nlohmann_json
+  LIBS heliograph_robustness_support heliograph_ktx2 heliograph_image nlohmann_json::nlohmann_json
   LABELS gpu)

@@ -2,7 +2,7 @@
 // --json, and the bad-input contract (exit 2, one line naming the file, no partial output).
 #include "formats/image/image_writers.h"
 #include "formats/ktx2/ktx2_reader.h"
-#include "tests/support/run_cli.h"
+#include "tests/robustness/cli_runner.h"
 #include "tests/support/test_paths.h"
 
 #include <gtest/gtest.h>
@@ -17,6 +17,31 @@ namespace fs = std::filesystem;
 
 namespace heliograph::test {
 namespace {
+
+using CliResult = robustness::RunResult;
+
+// The robustness runner takes argv; these tests read better as one command line, so split it on
+// spaces, keeping '...' together (no other shell syntax is used here).
+CliResult runHeliograph(const std::string& line) {
+    std::vector<std::string> args;
+    std::string cur;
+    bool quoted = false, any = false;
+    for (char c : line) {
+        if (c == '\'') {
+            quoted = !quoted;
+            any = true;
+        } else if (c == ' ' && !quoted) {
+            if (any) args.push_back(cur);
+            cur.clear();
+            any = false;
+        } else {
+            cur += c;
+            any = true;
+        }
+    }
+    if (any) args.push_back(cur);
+    return robustness::runHeliograph(args);
+}
 
 // Small sizes keep each bake well under a second on lavapipe.
 const std::string kSmall = " --cube-size 32 --irradiance-size 8 --lut-size 32 --lut-samples 8 ";
