@@ -30,7 +30,8 @@ foreach(t IN LISTS HELIOGRAPH_FUZZ_TARGETS)
 endforeach()
 
 # Writes the generated part of the seed corpora (run_fuzzers.sh runs it).
-add_executable(fuzz_make_seeds make_seeds.cpp ${CMAKE_SOURCE_DIR}/tests/robustness/bad_files.cpp)
+add_executable(fuzz_make_seeds make_seeds.cpp ${CMAKE_SOURCE_DIR}/tests/robustness/bad_files.cpp
+                               ${CMAKE_SOURCE_DIR}/tests/support/test_bytes.cpp)
 target_include_directories(fuzz_make_seeds PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(fuzz_make_seeds PRIVATE heliograph_ktx2 heliograph_image heliograph_core)
 add_dependencies(heliograph_fuzzers fuzz_make_seeds)
