@@ -74,6 +74,9 @@ Command registerBake(CLI::App& app) {
         ->check(CLI::IsMember({"exact", "sampled", "sh"}));
     auto* light = cmd->add_option("--light-texels", a->s.maxLightTexels,
                                   "bright texels summed exactly in sampled mips (default 1024; 0 = off)");
+    auto* lobe = cmd->add_option("--lobe-texels", a->s.lobeTexels,
+                                 "sampled mips are evaluated on the coarsest cube where the GGX lobe's half width "
+                                 "spans this many texels, then interpolated (default 2; 0 = at full size)");
     auto* inten = cmd->add_option("--intensity", a->s.intensity, "radiance multiplier (1)");
     auto* rot = cmd->add_option("--rotate", a->s.rotateDegrees, "rotate the environment about the up axis, degrees");
     cmd->add_flag("--exr", a->exr, "also write lat-long EXR images of each product");
@@ -83,7 +86,7 @@ Command registerBake(CLI::App& app) {
     cmd->add_option("--cache", a->cache, "cache directory for the BRDF LUT (default $XDG_CACHE_HOME/heliograph)");
     addGpuOptions(*cmd, a->gpu);
 
-    return [a, cube, isize, isamp, samp, mips, lsize, lsamp, inten, rot, light]() {
+    return [a, cube, isize, isamp, samp, mips, lsize, lsamp, inten, rot, light, lobe]() {
         if (a->source.empty() == a->sky.empty())
             throw InputError("bake", "give exactly one of an environment image or --sky PARAMS");
         // The preset sets the methods; explicit flags then override single values.
@@ -101,6 +104,7 @@ Command registerBake(CLI::App& app) {
         take(inten, s.intensity, a->s.intensity);
         take(rot, s.rotateDegrees, a->s.rotateDegrees);
         take(light, s.maxLightTexels, a->s.maxLightTexels);
+        take(lobe, s.lobeTexels, a->s.lobeTexels);
         if (!a->prefilterMethod.empty())
             s.prefilterMethod =
                 a->prefilterMethod == "hybrid" ? bake::PrefilterMethod::Hybrid : bake::PrefilterMethod::Sampled;

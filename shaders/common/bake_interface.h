@@ -33,6 +33,18 @@ struct ConvolvePush {
     float alpha;         // GGX alpha of this mip, for the exact light sum
 };
 
+// The mirror mip 0 and the residual without the bright texels (shaders/bake/split_bright.comp).
+struct SplitBrightPush {
+    uint faceSize;  // environment mip 0 face size
+    uint maskSize;  // face size of the light mip the mask indexes; 0: no residual to write
+};
+
+// A sampled prefiltered mip evaluated on a coarser cube and interpolated to its own size
+// (shaders/bake/interpolate_prefilter.comp).
+struct InterpolatePrefilterPush {
+    uint faceSize;  // output face size
+};
+
 struct ConvolveExactPush {
     uint faceSize;  // output face size
     uint srcSize;   // face size of the source mip summed over

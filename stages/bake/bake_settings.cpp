@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 namespace heliograph::bake {
@@ -14,6 +15,7 @@ BakeSettings BakeSettings::seed() {
     s.prefilterMethod = PrefilterMethod::Sampled;
     s.maxLightTexels = 0;
     s.rotatePerTexel = false;
+    s.lobeTexels = 0.0f;
     s.lutMethod = LutMethod::Sampled;
     s.lutSamples = 1024;
     s.prefilterSamples = 1024;
@@ -34,6 +36,24 @@ std::uint32_t exactSourceSize(double roughness, std::uint32_t maxSize, std::uint
     std::uint32_t size = std::max(32u, std::bit_ceil(static_cast<std::uint32_t>(std::ceil(q))));
     if (size > maxSize || size > envSize) return 0;
     return size;
+}
+
+double ggxLobeHalfWidth(double alpha) {
+    const double a2 = alpha * alpha;
+    if (a2 <= 0.0) return 0.0;
+    if (std::sqrt(2.0) * a2 >= 1.0) return std::numbers::pi;
+    double c2 = (1.0 - std::sqrt(2.0) * a2) / (1.0 - a2);
+    return 2.0 * std::acos(std::sqrt(std::clamp(c2, 0.0, 1.0)));
+}
+
+std::uint32_t sampledEvaluationSize(double roughness, std::uint32_t mipSize, float lobeTexels) {
+    double width = ggxLobeHalfWidth(roughness * roughness);
+    if (lobeTexels <= 0.0f || width <= 0.0) return mipSize;
+    double q = 2.0 * lobeTexels / width;
+    if (q >= double(mipSize)) return mipSize;
+    // Any size works for the interpolation (seamless bilinear): a multiple of 8, the workgroup.
+    std::uint32_t size = (static_cast<std::uint32_t>(std::ceil(q)) + 7u) / 8u * 8u;
+    return std::min(mipSize, std::max(32u, size));
 }
 
 BakePlan planBake(const BakeSettings& s, std::uint32_t sourceWidth, std::uint32_t sourceHeight) {

@@ -43,6 +43,14 @@ struct BakeSettings {
     float lightThreshold = 2.0f;
     bool filteredImportanceSampling = true;  // false: every sample reads mip 0 (the seed)
     bool rotatePerTexel = false;
+    // Sampled mips (samples and bright texels both) are evaluated on the coarsest cube where the
+    // GGX lobe's half width at half maximum still spans this many texels at a face centre, then
+    // interpolated to the mip's size (seamless bilinear): a prefiltered image is smooth at the
+    // lobe's scale, so the finer texels only repeated the work. 0: evaluate at the mip's size.
+    // Measured (2048x1024 -> 512^2, mip 1 at r = 0.2; mean / max error): full size 0.54 / 2.68 %
+    // studio, 0.23 / 0.59 % potsdamer; 2 (80^2, 10x fewer texels) 0.59 / 2.78 % and
+    // 0.25 / 0.95 %; 1.5 0.65 / 2.77 % and 0.29 / 1.93 %; 1 0.98 / 6.8 % and 0.56 / 4.9 %.
+    float lobeTexels = 2.0f;
     std::uint32_t equirectSubsamples = 0;  // n x n per cube texel; 0: from the size ratio
     float intensity = 1.0f;
     float rotateDegrees = 0.0f;  // environment rotation about the up axis (+Y)
@@ -71,6 +79,15 @@ std::uint32_t largestLatLongHeight(const BakeSettings& settings, std::uint64_t b
 // The source mip size an exact GGX sum needs at `roughness` (the lobe must span >= ~4 texels),
 // or 0 when that would exceed `maxSize` and importance sampling is used instead.
 std::uint32_t exactSourceSize(double roughness, std::uint32_t maxSize, std::uint32_t envSize);
+
+// The face size a sampled mip of `mipSize` at `roughness` is evaluated at (lobeTexels above):
+// the smallest power of two, at least 16, whose centre texel 2 / size fits lobeTexels times
+// across the lobe's half width at half maximum in l; mipSize itself when lobeTexels is 0.
+std::uint32_t sampledEvaluationSize(double roughness, std::uint32_t mipSize, float lobeTexels);
+
+// GGX lobe half width at half maximum in l (radians) for v = n: twice the half-vector angle
+// where D falls to half its peak, cos^2 = (1 - sqrt2 a^2) / (1 - a^2); pi for wider lobes.
+double ggxLobeHalfWidth(double alpha);
 
 inline double mipRoughness(std::uint32_t mip, std::uint32_t mipCount) {
     return mipCount > 1 ? double(mip) / double(mipCount - 1) : 0.0;

@@ -39,7 +39,7 @@ std::unique_ptr<gpu::Buffer> tableBuffer(const std::shared_ptr<const gpu::Device
 }  // namespace
 
 struct Baker::Pipelines {
-    gpu::ComputePipeline equirect, downsample, convolve, convolveExact, brdf, sky;
+    gpu::ComputePipeline equirect, downsample, splitBright, convolve, interpolatePrefilter, convolveExact, brdf, sky;
     VkSampler equirectSampler, cubeSampler, nearestSampler;
     gpu::GpuTimer timer;
     const gpu::Device& device;
@@ -51,10 +51,17 @@ struct Baker::Pipelines {
           downsample(d, "bake/downsample_cube.comp",
                      {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
                      sizeof(DownsamplePush)),
+          splitBright(d, "bake/split_bright.comp",
+                      {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
+                       VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+                      sizeof(SplitBrightPush)),
           convolve(d, "bake/convolve.comp",
                    {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
                     VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
                    sizeof(ConvolvePush)),
+          interpolatePrefilter(d, "bake/interpolate_prefilter.comp",
+                               {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
+                               sizeof(InterpolatePrefilterPush)),
           convolveExact(
               d, "bake/convolve_exact.comp",
               {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
@@ -163,7 +170,9 @@ BakeResult Baker::bakeTexture(std::shared_ptr<const gpu::Texture> equirect, cons
                                      plan.cubeSize, plan.gpuBytes / 1048576.0, pool_->budget() / 1048576.0));
     p_->equirect.resetSets();
     p_->downsample.resetSets();
+    p_->splitBright.resetSets();
     p_->convolve.resetSets();
+    p_->interpolatePrefilter.resetSets();
     p_->convolveExact.resetSets();
     const std::uint32_t size = plan.cubeSize;
 
@@ -187,30 +196,38 @@ BakeResult Baker::bakeTexture(std::shared_ptr<const gpu::Texture> equirect, cons
 
     // The brightest texels are taken out of a residual cube and summed exactly by every
     // convolution (light_extraction.h): small bright sources are what sampling turns into noise
-    // and what a coarse exact sum puts in the wrong place.
+    // and what a coarse exact sum puts in the wrong place. Only the small light mip comes back to
+    // the host; one pass writes the residual's mip 0 and the mirror mip 0 of the products.
+    auto prefiltered = pool_->allocCubemap(size, kWorkFormat, plan.prefilteredMips, kCubeUsage);
     std::shared_ptr<const gpu::Texture> residualEnv = env;
     BrightTexels bright;
+    auto start = std::chrono::steady_clock::now();
     if (settings.maxLightTexels > 0) {
-        auto start = std::chrono::steady_clock::now();
         std::uint32_t lightSize = std::min(settings.lightSourceSize, size), lightMip = 0;
         while ((size >> lightMip) > lightSize) ++lightMip;
         bright = extractBrightTexels(readbackLevel(*env, lightMip, kGeneral), lightSize, settings.maxLightTexels,
                                      settings.lightThreshold);
-        if (bright.count()) {
-            std::vector<float> level0 = readbackLevel(*env, 0, kGeneral);
-            removeBrightTexels(level0, size, bright);
-            auto residual = pool_->allocCubemap(size, kWorkFormat, plan.envMips, kCubeUsage);
-            gpu::Buffer staging(device_, level0.size() * sizeof(float), VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
-            std::memcpy(staging.mapped(), level0.data(), level0.size() * sizeof(float));
-            device_->submitAndWait([&](VkCommandBuffer cmd) {
-                gpu::imageBarrier(cmd, *residual, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
-                gpu::copyBufferToTexture(cmd, staging, 0, *residual, 0);
-                gpu::imageBarrier(cmd, *residual, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, kGeneral);
-            });
-            PassTiming mips = buildMips(*residual, "bright_texel_extraction");
+        if (bright.count()) residualEnv = pool_->allocCubemap(size, kWorkFormat, plan.envMips, kCubeUsage);
+    }
+    {
+        auto mask = tableBuffer(device_, bright.count() ? extractionMask(bright) : std::vector<std::uint32_t>{});
+        const bool split = residualEnv != env;
+        VkDescriptorSet set = p_->splitBright.makeSet(
+            {DescriptorWrite::sampled(env->storageView(0), p_->nearestSampler, kGeneral),
+             DescriptorWrite::storageImage(prefiltered->storageView(0)),
+             DescriptorWrite::storageImage(split ? residualEnv->storageView(0) : prefiltered->storageView(0)),
+             DescriptorWrite::storageBuffer(mask->handle())});
+        SplitBrightPush push{size, split ? bright.size : 0u};
+        result.passes.push_back(runPass("prefilter_mip0", [&](VkCommandBuffer cmd) {
+            gpu::imageBarrier(cmd, *prefiltered, VK_IMAGE_LAYOUT_UNDEFINED, kGeneral);
+            if (split) gpu::imageBarrier(cmd, *residualEnv, VK_IMAGE_LAYOUT_UNDEFINED, kGeneral);
+            p_->splitBright.bind(cmd, set, &push, sizeof push);
+            p_->splitBright.dispatch2D(cmd, size, size, 6);
+        }));
+        if (split) {
+            PassTiming mips = buildMips(*residualEnv, "bright_texel_extraction");
             mips.wallMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
             result.passes.push_back(mips);
-            residualEnv = residual;
         }
     }
     result.brightTexels = bright.count();
@@ -264,16 +281,7 @@ BakeResult Baker::bakeTexture(std::shared_ptr<const gpu::Texture> equirect, cons
         }));
     }
 
-    // Pass 3: prefiltered GGX mips; mip 0 is the environment (roughness 0 is a mirror).
-    auto prefiltered = pool_->allocCubemap(size, kWorkFormat, plan.prefilteredMips, kCubeUsage);
-    result.passes.push_back(runPass("prefilter_mip0", [&](VkCommandBuffer cmd) {
-        gpu::imageBarrier(cmd, *prefiltered, VK_IMAGE_LAYOUT_UNDEFINED, kGeneral);
-        VkImageCopy region{};
-        region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 6};
-        region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 6};
-        region.extent = {size, size, 1};
-        vkCmdCopyImage(cmd, env->image(), kGeneral, prefiltered->image(), kGeneral, 1, &region);
-    }));
+    // Pass 3: prefiltered GGX mips (mip 0, the mirror, was written with the residual above).
     for (std::uint32_t m = 1; m < plan.prefilteredMips; ++m) {
         double roughness = mipRoughness(m, plan.prefilteredMips);
         // Exact sums where the lobe is wide and the mip small enough for one to be cheap.
@@ -289,14 +297,19 @@ BakeResult Baker::bakeTexture(std::shared_ptr<const gpu::Texture> equirect, cons
         SampleTable table = ggxSamples(settings.prefilterSamples, roughness, size, plan.envMips, fis,
                                        settings.maxLightTexels > 0 ? kFisLodBiasResidual : kFisLodBiasPlain);
         auto buf = tableBuffer(device_, table.data);
-        VkDescriptorSet set = p_->convolve.makeSet(
-            {DescriptorWrite::sampled(residualEnv->view(), p_->cubeSampler, kGeneral),
-             DescriptorWrite::storageImage(prefiltered->storageView(m)), DescriptorWrite::storageBuffer(buf->handle()),
-             DescriptorWrite::storageBuffer(lightBuf->handle())});
         // W = E[NoL+] under the GGX pdf, estimated by the same samples, so the sampled and the
         // exact parts share one normalisation.
-        double w = table.weightSum / settings.prefilterSamples;
-        ConvolvePush push{std::max(1u, size >> m),
+        const double w = table.weightSum / settings.prefilterSamples;
+        const std::uint32_t mipSize = std::max(1u, size >> m);
+        const std::uint32_t evalSize = sampledEvaluationSize(roughness, mipSize, settings.lobeTexels);
+        // Evaluated at the mip's size, or on a coarser cube and interpolated (lobeTexels).
+        std::shared_ptr<const gpu::Texture> coarse;
+        if (evalSize < mipSize) coarse = pool_->allocCubemap(evalSize, kWorkFormat, 1, kCubeUsage);
+        VkDescriptorSet set = p_->convolve.makeSet(
+            {DescriptorWrite::sampled(residualEnv->view(), p_->cubeSampler, kGeneral),
+             DescriptorWrite::storageImage(coarse ? coarse->storageView(0) : prefiltered->storageView(m)),
+             DescriptorWrite::storageBuffer(buf->handle()), DescriptorWrite::storageBuffer(lightBuf->handle())});
+        ConvolvePush push{evalSize,
                           table.count,
                           settings.rotatePerTexel ? 1u : 0u,
                           float(1.0 / table.weightSum),
@@ -304,9 +317,20 @@ BakeResult Baker::bakeTexture(std::shared_ptr<const gpu::Texture> equirect, cons
                           bright.count(),
                           float(1.0 / (4.0 * w)),
                           float(roughness * roughness)};
+        VkDescriptorSet interpolateSet = VK_NULL_HANDLE;
+        if (coarse)
+            interpolateSet = p_->interpolatePrefilter.makeSet(
+                {DescriptorWrite::sampled(coarse->view(), p_->cubeSampler, kGeneral),
+                 DescriptorWrite::storageImage(prefiltered->storageView(m))});
         result.passes.push_back(runPass(fmt::format("prefilter_mip{}", m), [&](VkCommandBuffer cmd) {
+            if (coarse) gpu::imageBarrier(cmd, *coarse, VK_IMAGE_LAYOUT_UNDEFINED, kGeneral);
             p_->convolve.bind(cmd, set, &push, sizeof push);
             p_->convolve.dispatch2D(cmd, push.faceSize, push.faceSize, 6);
+            if (!coarse) return;
+            gpu::computeToComputeBarrier(cmd);
+            InterpolatePrefilterPush ip{mipSize};
+            p_->interpolatePrefilter.bind(cmd, interpolateSet, &ip, sizeof ip);
+            p_->interpolatePrefilter.dispatch2D(cmd, mipSize, mipSize, 6);
         }));
     }
     // Products rest in SHADER_READ_ONLY_OPTIMAL: readback and the renderer expect it.

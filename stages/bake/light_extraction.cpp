@@ -47,16 +47,10 @@ BrightTexels extractBrightTexels(const std::vector<float>& level, std::uint32_t 
     return out;
 }
 
-void removeBrightTexels(std::vector<float>& fine, std::uint32_t fineSize, const BrightTexels& bright) {
-    const std::uint32_t block = fineSize / bright.size;
-    for (std::uint32_t i : bright.indices) {
-        std::uint32_t x = i % bright.size, y = (i / bright.size) % bright.size, face = i / (bright.size * bright.size);
-        for (std::uint32_t yy = y * block; yy < (y + 1) * block; ++yy)
-            for (std::uint32_t xx = x * block; xx < (x + 1) * block; ++xx) {
-                float* p = &fine[((std::size_t(face) * fineSize + yy) * fineSize + xx) * 4];
-                p[0] = p[1] = p[2] = 0.0f;
-            }
-    }
+std::vector<std::uint32_t> extractionMask(const BrightTexels& bright) {
+    std::vector<std::uint32_t> mask(std::size_t(6) * bright.size * bright.size, 0u);
+    for (std::uint32_t i : bright.indices) mask.at(i) = 1u;
+    return mask;
 }
 
 }  // namespace heliograph::bake

@@ -23,8 +23,10 @@ struct BrightTexels {
 BrightTexels extractBrightTexels(const std::vector<float>& level, std::uint32_t size, std::uint32_t maxCount,
                                  double threshold);
 
-// Zeroes, in a finer RGBA level of face size `fineSize`, the block under each extracted texel, so
-// that the mip chain rebuilt from it carries exactly the energy the exact sum does not.
-void removeBrightTexels(std::vector<float>& fineLevel, std::uint32_t fineSize, const BrightTexels& bright);
+// One flag per texel of the mip the bright texels came from (layer-major, row-major): 1 where a
+// texel was extracted. shaders/bake/split_bright.comp zeroes the block under each flagged texel
+// in mip 0, so that the mip chain rebuilt from it carries exactly the energy the exact sum does
+// not.
+std::vector<std::uint32_t> extractionMask(const BrightTexels& bright);
 
 }  // namespace heliograph::bake

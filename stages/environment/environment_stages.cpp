@@ -28,7 +28,7 @@ const char* lutMethodName(bake::LutMethod m) { return m == bake::LutMethod::Quad
 // (over-invalidating on an unrelated bake shader change is the safe side).
 void addBakeSpirv(engine::KeyBuilder& key) { key.addSpirvPrefix("bake/"); }
 
-constexpr std::size_t SIZEOF_BAKE_SETTINGS_CHECKED = 112;  // x86-64 libstdc++
+constexpr std::size_t SIZEOF_BAKE_SETTINGS_CHECKED = 120;  // x86-64 libstdc++
 // A new BakeSettings field must be added to describeBakeSettings (or knowingly left out, like
 // the LUT's and intensity): this fails to compile until someone looks.
 static_assert(sizeof(bake::BakeSettings) == SIZEOF_BAKE_SETTINGS_CHECKED,
@@ -52,6 +52,7 @@ void describeBakeSettings(engine::KeyBuilder& key, const bake::BakeSettings& s) 
         .add("mips", s.mips)
         .add("filtered_importance_sampling", s.filteredImportanceSampling)
         .add("rotate_per_texel", s.rotatePerTexel)
+        .add("lobe_texels", double(s.lobeTexels))
         .add("rotate_degrees", double(s.rotateDegrees))
         .add("format", kEnvironmentFormat);
 }

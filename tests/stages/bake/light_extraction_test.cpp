@@ -3,6 +3,8 @@
 #include "stages/bake/cube_math.h"
 #include "stages/bake/light_extraction.h"
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 namespace heliograph::bake {
@@ -39,23 +41,23 @@ TEST(BrightTexels, TakesTheBrightestFirstAndReportsTheirShareOfPower) {
     EXPECT_EQ(extractBrightTexels(cube(8, 1.0f), 8, 8, 4.0).count(), 0u);  // a uniform sky has no lights
 }
 
-TEST(BrightTexels, RemovingThemFromAFinerLevelRemovesExactlyTheirPower) {
-    // A 16^2 level whose 8^2 parent holds one bright texel.
-    auto fine = cube(16, 1.0f);
-    for (std::uint32_t y = 6; y < 8; ++y)
-        for (std::uint32_t x = 10; x < 12; ++x) {
-            float* p = &fine[((std::size_t(5) * 16 + y) * 16 + x) * 4];
-            p[0] = p[1] = p[2] = 800.0f;
-        }
-    auto coarse = cube(8, 1.0f);
-    float* c = &coarse[((std::size_t(5) * 8 + 3) * 8 + 5) * 4];
-    c[0] = c[1] = c[2] = 800.0f;
-    BrightTexels b = extractBrightTexels(coarse, 8, 4, 4.0);
-    ASSERT_EQ(b.count(), 1u);
-    double before = power(fine, 16);
-    removeBrightTexels(fine, 16, b);
-    double removed = before - power(fine, 16);
-    EXPECT_NEAR(removed, 800.0 * cubeTexelSolidAngle(5, 3, 8), 1e-9 * before);
+TEST(BrightTexels, TheMaskFlagsExactlyTheExtractedTexels) {
+    auto level = cube(8, 1.0f);
+    for (std::size_t i : {std::size_t(5 * 64 + 3 * 8 + 5), std::size_t(0), std::size_t(2 * 64 + 63)}) {
+        float* c = &level[i * 4];
+        c[0] = c[1] = c[2] = 800.0f;
+    }
+    BrightTexels b = extractBrightTexels(level, 8, 2, 4.0);  // the two most powerful of three
+    ASSERT_EQ(b.count(), 2u);
+    std::vector<std::uint32_t> mask = extractionMask(b);
+    ASSERT_EQ(mask.size(), 6u * 8 * 8);
+    std::size_t flagged = 0;
+    for (std::size_t i = 0; i < mask.size(); ++i) {
+        flagged += mask[i];
+        bool extracted = std::find(b.indices.begin(), b.indices.end(), std::uint32_t(i)) != b.indices.end();
+        EXPECT_EQ(mask[i], extracted ? 1u : 0u) << i;
+    }
+    EXPECT_EQ(flagged, 2u);
 }
 
 }  // namespace
