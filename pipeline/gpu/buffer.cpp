@@ -1,5 +1,6 @@
 #include "pipeline/gpu/buffer.h"
 
+#include "pipeline/gpu/host_memory.h"
 #include "pipeline/gpu/vk_check.h"
 
 namespace heliograph::gpu {
@@ -21,6 +22,7 @@ Buffer::Buffer(std::shared_ptr<const Device> device, VkDeviceSize size, VkBuffer
         VK_CHECK(vkAllocateMemory(device_->handle(), &ai, nullptr, &memory_));
         VK_CHECK(vkBindBufferMemory(device_->handle(), buffer_, memory_, 0));
         VK_CHECK(vkMapMemory(device_->handle(), memory_, 0, VK_WHOLE_SIZE, 0, &mapped_));
+        adviseHugePages(*device_, memory_, ai.memoryTypeIndex, ai.allocationSize, mapped_);
     } catch (...) {
         if (memory_) vkFreeMemory(device_->handle(), memory_, nullptr);
         vkDestroyBuffer(device_->handle(), buffer_, nullptr);

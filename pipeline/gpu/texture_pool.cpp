@@ -1,5 +1,7 @@
 #include "pipeline/gpu/texture_pool.h"
 
+#include "pipeline/gpu/host_memory.h"
+
 #include "pipeline/gpu/vk_check.h"
 
 #include <fmt/format.h>
@@ -184,6 +186,7 @@ std::shared_ptr<const Texture> TexturePool::alloc(const TextureDesc& desc) {
             ai.allocationSize = req.size;
             ai.memoryTypeIndex = state->device->memoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
             VK_CHECK(vkAllocateMemory(dev, &ai, nullptr, &tex->memory_));
+            adviseHugePages(*state->device, tex->memory_, ai.memoryTypeIndex, ai.allocationSize);
             VK_CHECK(vkBindImageMemory(dev, tex->image_, tex->memory_, 0));
             tex->allocationSize_ = req.size;
             tex->view_ = tex->makeView(desc.dimension == TextureDimension::Cube ? VK_IMAGE_VIEW_TYPE_CUBE

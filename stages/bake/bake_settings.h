@@ -11,7 +11,8 @@ namespace heliograph::bake {
 enum class LutMethod { Sampled, Quadrature };
 // Sampled: cosine-weighted Hammersley samples (the seed). Exact: a sum over every texel of a low
 // mip with exact solid angles (shaders/bake/convolve_exact.comp).
-// SphericalHarmonics: 3-band SH of the 32^2 mip, deringed (spherical_harmonics.h), on the CPU.
+// SphericalHarmonics: 3-band SH of the irradianceSourceSize mip, deringed (spherical_harmonics.h),
+// on the CPU.
 enum class IrradianceMethod { Sampled, Exact, SphericalHarmonics };
 // Sampled: GGX filtered importance sampling at every mip (of the residual cube when bright texels
 // are extracted). Hybrid (default): an exact sum over a 32^2 mip of the residual (plus the bright
@@ -32,10 +33,17 @@ struct BakeSettings {
     std::uint32_t lutSamples = 32;
     LutMethod lutMethod = LutMethod::Quadrature;
     IrradianceMethod irradianceMethod = IrradianceMethod::Exact;
-    std::uint32_t irradianceSourceSize = 32;  // face size of the mip the exact sum runs over
+    // Face size of the mip the exact irradiance sum runs over. The cosine lobe is wide and the
+    // bright texels come back at their own positions, so 16^2 is enough: 2048x1024 -> 512^2,
+    // mean / max error 0.05 / 0.26 % studio, 0.08 / 0.24 % potsdamer (32^2: 0.04 / 0.25 %,
+    // 0.02 / 0.06 %) at a quarter of the time (125 -> 35 ms on lavapipe).
+    std::uint32_t irradianceSourceSize = 16;
     PrefilterMethod prefilterMethod = PrefilterMethod::Hybrid;
     std::uint32_t maxExactSourceSize = 32;  // largest source mip an exact prefilter sum may use
-    std::uint32_t maxExactOutputSize = 32;  // largest prefiltered mip computed by an exact sum
+    // Largest prefiltered mip computed by an exact sum. 16: on a 512^2 cube mip 4 (32^2,
+    // r = 0.8) is sampled instead, 0.14 / 0.52 % studio and 0.28 / 0.75 % potsdamer against the
+    // exact sum's 0.04 / 0.19 % and 0.02 / 0.05 %, in a quarter of its 125 ms.
+    std::uint32_t maxExactOutputSize = 16;
     // Bright-texel extraction for the importance-sampled mips (light_extraction.h): texels of the
     // lightSourceSize mip brighter than lightThreshold x the mean, at most maxLightTexels.
     std::uint32_t maxLightTexels = 1024;

@@ -201,13 +201,15 @@ BakeResult Baker::bakeTexture(std::shared_ptr<const gpu::Texture> equirect, cons
     auto prefiltered = pool_->allocCubemap(size, kWorkFormat, plan.prefilteredMips, kCubeUsage);
     std::shared_ptr<const gpu::Texture> residualEnv = env;
     BrightTexels bright;
-    auto start = std::chrono::steady_clock::now();
+    double extractMs = 0.0;  // host side: the light mip's readback and the selection
     if (settings.maxLightTexels > 0) {
+        auto start = std::chrono::steady_clock::now();
         std::uint32_t lightSize = std::min(settings.lightSourceSize, size), lightMip = 0;
         while ((size >> lightMip) > lightSize) ++lightMip;
         bright = extractBrightTexels(readbackLevel(*env, lightMip, kGeneral), lightSize, settings.maxLightTexels,
                                      settings.lightThreshold);
         if (bright.count()) residualEnv = pool_->allocCubemap(size, kWorkFormat, plan.envMips, kCubeUsage);
+        extractMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     }
     {
         auto mask = tableBuffer(device_, bright.count() ? extractionMask(bright) : std::vector<std::uint32_t>{});
@@ -226,7 +228,7 @@ BakeResult Baker::bakeTexture(std::shared_ptr<const gpu::Texture> equirect, cons
         }));
         if (split) {
             PassTiming mips = buildMips(*residualEnv, "bright_texel_extraction");
-            mips.wallMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+            mips.wallMs += extractMs;
             result.passes.push_back(mips);
         }
     }
