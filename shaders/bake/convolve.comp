@@ -19,15 +19,12 @@ layout(binding = 1, rgba32f) uniform writeonly image2DArray dst;
 layout(std430, binding = 2) readonly buffer Samples { vec4 samples[]; };  // (dir.xyz, lod), (w, 0, 0, 0)
 layout(std430, binding = 3) readonly buffer Lights { vec4 lights[]; };  // (dir, solid angle), (rgb, 0)
 layout(push_constant) uniform Push { ConvolvePush p; };
+#include "bright_texels.glsl"
 
 void main() {
     uvec3 id = gl_GlobalInvocationID;
     if (id.x >= p.faceSize || id.y >= p.faceSize) return;
     vec3 n = cubeDirection(id.z, (vec2(id.xy) + 0.5) / float(p.faceSize));
-    if (p.mirror != 0u) {
-        imageStore(dst, ivec3(id), vec4(textureLod(env, n, 0.0).rgb, 1.0));
-        return;
-    }
     vec3 t, b;
     orthonormalBasis(n, t, b);
     if (p.rotatePerTexel != 0u) {
@@ -48,18 +45,7 @@ void main() {
         sum += w * textureLod(env, l, dl.w).rgb;
     }
     sum *= p.weightScale;
-    if (p.lightCount > 0u) {
-        // (n.h)^2 = (1 + n.l) / 2 for h = normalize(n + l); D with its 1/pi.
-        float a2 = p.alpha * p.alpha;
-        vec3 direct = vec3(0.0);
-        for (uint j = 0u; j < p.lightCount; ++j) {
-            vec4 dw = lights[2u * j];
-            float c = dot(n, dw.xyz);
-            if (c <= 0.0) continue;
-            float t = 0.5 * (1.0 + c) * (a2 - 1.0) + 1.0;
-            direct += lights[2u * j + 1u].rgb * (a2 / (PI * t * t) * c * dw.w);
-        }
-        sum += direct * p.lightScale;
-    }
+    if (p.lightCount > 0u) sum += brightTexelSum(n, p.alpha, p.lightCount) * p.lightScale;
+    if (p.logOutput != 0u) sum = log(max(sum, vec3(1e-30)));
     imageStore(dst, ivec3(id), vec4(sum, 1.0));
 }

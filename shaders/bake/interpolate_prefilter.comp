@@ -1,7 +1,11 @@
 // A sampled prefiltered mip evaluated on a coarser cube, where the GGX lobe still spans several
 // texels (BakeSettings::lobeTexels), brought to the mip's own size by seamless bilinear
 // interpolation: a prefiltered image is smooth at the lobe's scale, so evaluating every texel of
-// the finer grid would repeat the work for no accuracy.
+// the finer grid would repeat the work for no accuracy. The coarse cube holds log radiance: the
+// GGX tail around a bright source is close to a power law, which log interpolation follows far
+// better (studio HDR, r = 0.2: mean error 0.53 -> 0.47 %; potsdamer max 1.88 -> 1.57 %).
+// Where the lobe reaches the horizon with weight, the bright texels are summed here at full size
+// instead (BakeSettings.h, ggxHorizonSlope, says why).
 #version 460
 #extension GL_GOOGLE_include_directive : require
 #include "bake_interface.h"
@@ -10,11 +14,16 @@
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 layout(binding = 0) uniform samplerCube coarse;
 layout(binding = 1, rgba32f) uniform writeonly image2DArray dst;
+layout(std430, binding = 2) readonly buffer Lights { vec4 lights[]; };  // (dir, solid angle), (rgb, 0)
 layout(push_constant) uniform Push { InterpolatePrefilterPush p; };
+#include "constants.glsl"
+#include "bright_texels.glsl"
 
 void main() {
     uvec3 id = gl_GlobalInvocationID;
     if (id.x >= p.faceSize || id.y >= p.faceSize) return;
     vec3 n = cubeDirection(id.z, (vec2(id.xy) + 0.5) / float(p.faceSize));
-    imageStore(dst, ivec3(id), vec4(textureLod(coarse, n, 0.0).rgb, 1.0));
+    vec3 sum = exp(textureLod(coarse, n, 0.0).rgb);
+    if (p.lightCount > 0u) sum += brightTexelSum(n, p.alpha, p.lightCount) * p.lightScale;
+    imageStore(dst, ivec3(id), vec4(sum, 1.0));
 }

@@ -27,7 +27,7 @@ struct ConvolvePush {
     uint sampleCount;    // entries in the sample table
     uint rotatePerTexel; // 1: rotate the sample set about N by a per-texel hashed angle
     float weightScale;   // 1 / sum of weights
-    uint mirror;         // 1: roughness 0, copy the radiance in direction N (lod 0), ignore samples
+    uint logOutput;      // 1: store log(max(sum, 1e-30)), for interpolation in log space
     uint lightCount;     // bright texels summed exactly (removed from the sampled environment)
     float lightScale;    // 1 / (4 W), W = the sample table's weight sum / sample count
     float alpha;         // GGX alpha of this mip, for the exact light sum
@@ -42,7 +42,10 @@ struct SplitBrightPush {
 // A sampled prefiltered mip evaluated on a coarser cube and interpolated to its own size
 // (shaders/bake/interpolate_prefilter.comp).
 struct InterpolatePrefilterPush {
-    uint faceSize;  // output face size
+    uint faceSize;     // output face size
+    uint lightCount;   // bright texels summed here at full size (0: they were summed coarsely)
+    float lightScale;  // as ConvolvePush
+    float alpha;       // as ConvolvePush
 };
 
 struct ConvolveExactPush {

@@ -89,9 +89,18 @@ std::uint32_t largestLatLongHeight(const BakeSettings& settings, std::uint64_t b
 std::uint32_t exactSourceSize(double roughness, std::uint32_t maxSize, std::uint32_t envSize);
 
 // The face size a sampled mip of `mipSize` at `roughness` is evaluated at (lobeTexels above):
-// the smallest power of two, at least 16, whose centre texel 2 / size fits lobeTexels times
+// the smallest multiple of 8, at least 32, whose centre texel 2 / size fits lobeTexels times
 // across the lobe's half width at half maximum in l; mipSize itself when lobeTexels is 0.
 std::uint32_t sampledEvaluationSize(double roughness, std::uint32_t mipSize, float lobeTexels);
+
+// The kernel D(h) max(0, n.l) of a prefiltered mip (v = n) has a kink at each texel's horizon:
+// its slope there in n.l, relative to its peak, is D(45 degrees) / D(0) = 4 a^4 / (1 + a^2)^2.
+// Interpolating across that kink misplaces a bright source's term in the dark texels that see it
+// at their horizon: at r = 0.4 (slope 2.5e-3) the studio HDR's max error rose from 2.2 % to 8 %
+// (256 texels measured); at r = 0.2 (1e-5) nothing changed. Above the limit the bright texels
+// are summed at full size (the low-contrast residual still interpolates well): 2.2 % again.
+double ggxHorizonSlope(double alpha);
+inline constexpr double kMaxInterpolatedHorizonSlope = 1e-3;
 
 // GGX lobe half width at half maximum in l (radians) for v = n: twice the half-vector angle
 // where D falls to half its peak, cos^2 = (1 - sqrt2 a^2) / (1 - a^2); pi for wider lobes.

@@ -60,7 +60,8 @@ struct Baker::Pipelines {
                     VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
                    sizeof(ConvolvePush)),
           interpolatePrefilter(d, "bake/interpolate_prefilter.comp",
-                               {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
+                               {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
+                                VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
                                sizeof(InterpolatePrefilterPush)),
           convolveExact(
               d, "bake/convolve_exact.comp",
@@ -307,6 +308,8 @@ BakeResult Baker::bakeTexture(std::shared_ptr<const gpu::Texture> equirect, cons
         // Evaluated at the mip's size, or on a coarser cube and interpolated (lobeTexels).
         std::shared_ptr<const gpu::Texture> coarse;
         if (evalSize < mipSize) coarse = pool_->allocCubemap(evalSize, kWorkFormat, 1, kCubeUsage);
+        // The bright texels go on the coarse cube too unless the lobe's horizon kink matters.
+        const bool lightsCoarse = !coarse || ggxHorizonSlope(roughness * roughness) <= kMaxInterpolatedHorizonSlope;
         VkDescriptorSet set = p_->convolve.makeSet(
             {DescriptorWrite::sampled(residualEnv->view(), p_->cubeSampler, kGeneral),
              DescriptorWrite::storageImage(coarse ? coarse->storageView(0) : prefiltered->storageView(m)),
@@ -315,22 +318,23 @@ BakeResult Baker::bakeTexture(std::shared_ptr<const gpu::Texture> equirect, cons
                           table.count,
                           settings.rotatePerTexel ? 1u : 0u,
                           float(1.0 / table.weightSum),
-                          0u,
-                          bright.count(),
+                          coarse ? 1u : 0u,
+                          lightsCoarse ? bright.count() : 0u,
                           float(1.0 / (4.0 * w)),
                           float(roughness * roughness)};
         VkDescriptorSet interpolateSet = VK_NULL_HANDLE;
         if (coarse)
             interpolateSet = p_->interpolatePrefilter.makeSet(
                 {DescriptorWrite::sampled(coarse->view(), p_->cubeSampler, kGeneral),
-                 DescriptorWrite::storageImage(prefiltered->storageView(m))});
+                 DescriptorWrite::storageImage(prefiltered->storageView(m)),
+                 DescriptorWrite::storageBuffer(lightBuf->handle())});
         result.passes.push_back(runPass(fmt::format("prefilter_mip{}", m), [&](VkCommandBuffer cmd) {
             if (coarse) gpu::imageBarrier(cmd, *coarse, VK_IMAGE_LAYOUT_UNDEFINED, kGeneral);
             p_->convolve.bind(cmd, set, &push, sizeof push);
             p_->convolve.dispatch2D(cmd, push.faceSize, push.faceSize, 6);
             if (!coarse) return;
             gpu::computeToComputeBarrier(cmd);
-            InterpolatePrefilterPush ip{mipSize};
+            InterpolatePrefilterPush ip{mipSize, lightsCoarse ? 0u : bright.count(), push.lightScale, push.alpha};
             p_->interpolatePrefilter.bind(cmd, interpolateSet, &ip, sizeof ip);
             p_->interpolatePrefilter.dispatch2D(cmd, mipSize, mipSize, 6);
         }));
