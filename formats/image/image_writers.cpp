@@ -66,6 +66,11 @@ void writePng(const std::filesystem::path& path, const std::vector<std::uint8_t>
     // The bytes are what the file should hold (PNG alpha is straight). Without this OIIO assumes
     // premultiplied input and divides colour by alpha on the way out.
     spec.attribute("oiio:UnassociatedAlpha", 1);
+    // zlib level 4 with the Sub filter on every row: a 1024^2 turntable frame in 27 ms instead of
+    // 84 (level 6 with adaptive filtering, OIIO's default) at the same size (116 KB); frames are
+    // encoded while the next renders, on a machine whose cores the rasteriser also wants.
+    spec.attribute("png:compressionLevel", 4);
+    spec.attribute("png:filter", 16);  // PNG_FILTER_SUB
     if (channels == 2) {
         spec.channelnames = {"Y", "A"};
         spec.alpha_channel = 1;

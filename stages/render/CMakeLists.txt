@@ -5,6 +5,7 @@ add_library(heliograph_render STATIC
   frame_data.cpp
   gpu_scene.cpp
   pipelines.cpp
+  shadow_casters.cpp
   attachments.cpp
   view_setup.cpp
   tonemap.cpp)

@@ -16,6 +16,7 @@
 #include "stages/render/attachments.h"
 #include "stages/render/frame_data.h"
 #include "stages/render/gpu_scene.h"
+#include "stages/render/shadow_casters.h"
 #include "stages/render/pipelines.h"
 #include "stages/render/tonemap.h"
 #include "stages/render/view_setup.h"
@@ -73,6 +74,7 @@ struct TurntableRenderer::Impl {
     std::string sourcePath;
     SceneSphere sphere;
     std::map<int, GpuMesh> meshes;
+    std::map<int, GpuMesh> shadowCasters;  // coarser stand-ins in the shadow pass (shadow_casters.h)
     std::vector<Draw> draws;
     std::size_t materialCount = 0;  // scene materials + 1 default
 
@@ -187,6 +189,7 @@ void TurntableRenderer::Impl::setScene(const scene::Scene& scene, const RenderSe
         descriptorPool = VK_NULL_HANDLE;
     }
     meshes.clear();
+    shadowCasters.clear();
     draws.clear();
     materialSets.clear();
     warnings.clear();
@@ -223,6 +226,20 @@ void TurntableRenderer::Impl::setScene(const scene::Scene& scene, const RenderSe
         for (const auto& s : mesh.subsets) check(s.material >= 0 ? s.material : mesh.material);
         wantTangents[inst.mesh] = wantTangents[inst.mesh] || normalMap;
     }
+    // Shadow map: cleared to the far plane so an unused map reads "lit".
+    const std::uint32_t shadowSize = settings.shadowMapSize
+                                         ? settings.shadowMapSize
+                                         : std::clamp(2 * std::max(settings.width, settings.height), 512u, 2048u);
+    // Shadow casters may be coarser than the render (shadow_casters.h): within a quarter texel,
+    // in each mesh's own units at the largest scale any instance gives it.
+    std::map<int, double> casterTolerance;
+    for (const auto& inst : scene.instances) {
+        const glm::dmat3 m(inst.worldTransform);
+        const double scale = std::max({glm::length(m[0]), glm::length(m[1]), glm::length(m[2]), 1e-300});
+        const double t = kShadowCasterTexels * shadowTexelWorld(sphere.radius, shadowSize) / scale;
+        auto [it, fresh] = casterTolerance.emplace(inst.mesh, t);
+        if (!fresh) it->second = std::min(it->second, t);
+    }
     for (const auto& [index, tangents] : wantTangents) {
         subdivide::RefineOptions opts;
         opts.wantTangents = tangents;
@@ -231,7 +248,11 @@ void TurntableRenderer::Impl::setScene(const scene::Scene& scene, const RenderSe
         scene::TriangleMesh tri = subdivide::refineMesh(scene.meshes[index], settings.complexity, opts);
         if (tangents && tri.tangents.empty() && !tri.uvs.empty()) subdivide::computeTangents(tri);
         if (tri.indices.empty()) continue;
+        const std::size_t ranges = tri.ranges.size();
         meshes.emplace(index, uploadMesh(device, std::move(tri)));
+        if (!settings.coarseShadowCasters || !settings.shadows) continue;
+        auto caster = coarserShadowCaster(scene.meshes[index], settings.complexity, casterTolerance.at(index), opts);
+        if (caster && caster->ranges.size() == ranges) shadowCasters.emplace(index, uploadMesh(device, std::move(*caster)));
     }
 
     const bool gltf = isGltf(scene.sourcePath);
@@ -268,10 +289,6 @@ void TurntableRenderer::Impl::setScene(const scene::Scene& scene, const RenderSe
     materialUbo =
         std::make_unique<gpu::Buffer>(device, materialStride * materialCount, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
 
-    // Shadow map: cleared to the far plane so an unused map reads "lit".
-    std::uint32_t shadowSize = settings.shadowMapSize
-                                   ? settings.shadowMapSize
-                                   : std::clamp(2 * std::max(settings.width, settings.height), 512u, 2048u);
     shadowMap = std::make_unique<Attachment>(
         device, shadowSize, shadowSize, kDepthFormat, VK_SAMPLE_COUNT_1_BIT,
         VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT);
@@ -437,7 +454,8 @@ void TurntableRenderer::Impl::recordShadowPass(VkCommandBuffer cmd, const glm::d
     VkPipeline current = VK_NULL_HANDLE;
     for (const Draw& d : draws) {
         if (d.blended) continue;  // blended surfaces let light through (no coverage in the map)
-        const GpuMesh& gm = meshes.at(d.mesh);
+        auto caster = shadowCasters.find(d.mesh);
+        const GpuMesh& gm = caster != shadowCasters.end() ? caster->second : meshes.at(d.mesh);
         // Masked materials cut their shadow out where the PBR pass cuts the surface out.
         VkPipeline p = d.masked ? pipelines->shadowMasked : pipelines->shadow;
         VkPipelineLayout layout = d.masked ? pipelines->shadowMaskedLayout : pipelines->shadowLayout;
@@ -574,7 +592,7 @@ RenderedFrame TurntableRenderer::Impl::render(std::uint32_t index, const RenderS
                                                                                    : BACKGROUND_ENVIRONMENT;
     f.ibl = glm::vec4(env ? 1.0f : 0.0f, env ? float(env->prefiltered_mip_count) : 1.0f, shadowPass ? 1.0f : 0.0f,
                       float(bgMode));
-    const float texelWorld = float(2.0 * sphere.radius * 1.02 / shadowMap->width);
+    const float texelWorld = float(shadowTexelWorld(sphere.radius, shadowMap->width));
     f.shadow = glm::vec4(1.0f / float(shadowMap->width), 0.0005f, 1.5f * texelWorld, 1.0f);
     f.backgroundColor = glm::vec4(s.backgroundColor, 1.0f);
     f.shading = glm::vec4(s.energyCompensation ? 1.0f : 0.0f, 0.0f, 0.0f, 0.0f);

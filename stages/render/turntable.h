@@ -57,6 +57,9 @@ struct RenderSettings {
     // Multiple-scattering energy compensation (Fdez-Aguera 2019 for IBL, Filament's for direct
     // lights) on top of the seed's split sum; false renders the seed's IBL term for term.
     bool energyCompensation = true;
+    // Shadow casters from the coarsest refinement within a quarter shadow texel of the rendered
+    // surface (shadow_casters.h); false: the rendered mesh itself.
+    bool coarseShadowCasters = true;
 };
 
 struct RenderedFrame {

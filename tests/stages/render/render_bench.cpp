@@ -5,7 +5,7 @@
 // time, peak RSS and the machine's load average (the machine is shared). png_ms sums the
 // encoding time of the frames, which overlaps the rendering (two writer tasks).
 //   render_bench [--frames 36] [--size 1024] [--msaa 4] [--level 3] [--out DIR] [--no-env]
-//                [--no-shadows] [--no-key-light] [--spin-camera] [--shadow-map N]
+//                [--no-shadows] [--no-key-light] [--spin-camera] [--shadow-map N] [--full-shadow-casters]
 #include <fmt/format.h>
 #include <sys/resource.h>
 
@@ -59,6 +59,8 @@ int main(int argc, char** argv) {
             s.keyLight = false;
         else if (a == "--spin-camera")
             s.spin = render::RenderSettings::Spin::Camera;
+        else if (a == "--full-shadow-casters")
+            s.coarseShadowCasters = false;
         else if (a == "--shadow-map")
             s.shadowMapSize = std::stoul(next());
         else {

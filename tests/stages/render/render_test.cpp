@@ -216,10 +216,12 @@ TEST_F(Render, NoEnvironmentImageMatchesTheGoldenHash) {
     ASSERT_EQ(a.srgba8, b.srgba8) << "not deterministic run to run";
     auto path = scratchDir() / "golden.png";
     image::writePng(path, a.srgba8, int(a.width), int(a.height), 4);
-    const std::string hash = hashFile(path);
+    // The displayed bytes themselves, not the PNG file: the encoder's settings are not the image.
+    // (Recorded when the PNG hash 8dbc4771dde0cc27b557f55912e6671c still held.)
+    const std::string hash = hashBytes(a.srgba8);
     if (device()->info().name.find("llvmpipe") == std::string::npos)
         GTEST_SKIP() << "golden recorded on lavapipe; this device gives " << hash;
-    EXPECT_EQ(hash, "8dbc4771dde0cc27b557f55912e6671c") << "the no-environment image changed (" << path << ")";
+    EXPECT_EQ(hash, "86261683e5b8ade004e73740427beab4") << "the no-environment image changed (" << path << ")";
 }
 
 TEST_F(Render, TransparentBackgroundKeepsAlphaZeroAroundTheObject) {
