@@ -87,6 +87,13 @@ std::vector<Config> configurations(bool quick) {
             hybrid.s.prefilterSamples = n;
             out.push_back(hybrid);
         }
+        // The default's sampled mips evaluate a coarse cube matched to the lobe and interpolate
+        // (BakeSettings::lobeTexels); this series evaluates every texel of every mip.
+        Config full{fmt::format("hybrid, every texel N={}", n), BakeSettings{}, "",
+                    "hybrid + bright texels, every texel evaluated", "", false};
+        full.s.prefilterSamples = n;
+        full.s.lobeTexels = 0.0f;
+        out.push_back(full);
     }
     Config plainExact{
         "exact sums, no bright texels", BakeSettings{}, "exact sum", "exact sums, no bright texels", "", false};
@@ -96,10 +103,11 @@ std::vector<Config> configurations(bool quick) {
     Config sh{"irradiance SH9", BakeSettings{}, "SH9 (deringed)", "", "", false};
     sh.s.irradianceMethod = bake::IrradianceMethod::SphericalHarmonics;
     out.push_back(sh);
-    Config low{"irradiance 16^2", BakeSettings{}, "exact sum + bright texels", "", "supersampled", false};
-    low.s.irradianceSourceSize = 16;
-    low.s.equirectSubsamples = 8;
-    out.push_back(low);
+    // The exact irradiance sum over other source sizes than the default's 16^2.
+    Config mid{"irradiance 32^2", BakeSettings{}, "exact sum + bright texels", "", "supersampled", false};
+    mid.s.irradianceSourceSize = 32;
+    mid.s.equirectSubsamples = 8;
+    out.push_back(mid);
     if (!quick) {
         Config high{"irradiance 64^2", BakeSettings{}, "exact sum + bright texels", "", "", false};
         high.s.irradianceSourceSize = 64;
