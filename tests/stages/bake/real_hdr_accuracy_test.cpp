@@ -48,7 +48,7 @@ TEST_P(RealHdrAccuracy, IrradianceAndPrefilteredMipsMatchBruteForceIntegration) 
     LatLong src{std::uint32_t(img.image.width), std::uint32_t(img.image.height), img.image.pixels};
     SourceIntegrator ref(src);
 
-    bake::BakeSettings s;  // the defaults a user gets: 256^2 cube, 1024 GGX, 2048 irradiance samples
+    bake::BakeSettings s;  // the defaults a user gets: 256^2 cube, 1024 GGX samples, exact 16^2 irradiance
     if (const char* t = std::getenv("HG_LIGHT_THRESHOLD")) s.lightThreshold = std::stof(t);
     if (const char* t = std::getenv("HG_LIGHT_MAX")) s.maxLightTexels = std::stoul(t);
     if (const char* t = std::getenv("HG_LIGHT_SIZE")) s.lightSourceSize = std::stoul(t);
@@ -68,14 +68,15 @@ TEST_P(RealHdrAccuracy, IrradianceAndPrefilteredMipsMatchBruteForceIntegration) 
     std::printf("%s irradiance:           mean %.4f  max %.4f\n", GetParam(), ei.mean, ei.max);
     EXPECT_LT(ei.mean, 0.01);
     EXPECT_LT(ei.max, 0.05);
-    // Mips 2 and 4 (roughness 0.5 and 1) are exact sums; mip 1 (roughness 0.25) is importance
-    // sampled with its bright texels summed exactly, hence its looser bound.
+    // Mips 1 and 2 (roughness 0.25 and 0.5) are importance sampled with their bright texels
+    // summed exactly, mip 1 on a coarse cube interpolated to its size; the last (roughness 1) is
+    // an exact sum. Issue 6's bounds: mean under 1 %, max under 5 %.
     for (std::uint32_t mip : {1u, 2u, mips - 1}) {
         double roughness = bake::mipRoughness(mip, mips);
         ErrorStats ep = compare(pre, mip, 120, [&](const glm::dvec3& n) { return ref.prefiltered(n, roughness); });
         std::printf("%s prefiltered mip %u (r %.2f): mean %.4f  max %.4f\n", GetParam(), mip, roughness, ep.mean, ep.max);
-        EXPECT_LT(ep.mean, mip == 1 ? 0.015 : 0.01);
-        EXPECT_LT(ep.max, 0.10);
+        EXPECT_LT(ep.mean, 0.01);
+        EXPECT_LT(ep.max, 0.05);
     }
 }
 
