@@ -6,10 +6,10 @@
 #define HELIOGRAPH_BRIGHT_TEXELS_GLSL
 
 // sum_j L_j D(n.h_j) (n.l_j) Omega_j for v = n, so (n.h)^2 = (1 + n.l) / 2; D with its 1/pi.
-vec3 brightTexelSum(vec3 n, float alpha, uint count) {
+vec3 brightTexelSum(vec3 n, float alpha, uint first, uint end) {
     float a2 = alpha * alpha;
     vec3 direct = vec3(0.0);
-    for (uint j = 0u; j < count; ++j) {
+    for (uint j = first; j < end; ++j) {
         vec4 dw = lights[2u * j];
         float c = dot(n, dw.xyz);
         if (c <= 0.0) continue;

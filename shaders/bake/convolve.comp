@@ -45,7 +45,7 @@ void main() {
         sum += w * textureLod(env, l, dl.w).rgb;
     }
     sum *= p.weightScale;
-    if (p.lightCount > 0u) sum += brightTexelSum(n, p.alpha, p.lightCount) * p.lightScale;
+    if (p.lightCount > 0u) sum += brightTexelSum(n, p.alpha, 0u, p.lightCount) * p.lightScale;
     if (p.logOutput != 0u) sum = log(max(sum, vec3(1e-30)));
     imageStore(dst, ivec3(id), vec4(sum, 1.0));
 }

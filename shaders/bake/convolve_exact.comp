@@ -45,12 +45,9 @@ void main() {
     // The cone of this workgroup's output directions (uniform across the group, so skipping a
     // tile below keeps the barriers in uniform control flow).
     uvec2 lo = gl_WorkGroupID.xy * 8u, hi = min(lo + 8u, uvec2(p.faceSize));
-    vec3 axis = cubeDirection(id.z, (vec2(lo + hi) * 0.5) / float(p.faceSize));
-    float spread = 0.0;
-    for (uint k = 0u; k < 4u; ++k) {
-        vec2 corner = vec2((k & 1u) != 0u ? hi.x : lo.x, (k & 2u) != 0u ? hi.y : lo.y);
-        spread = max(spread, acos(clamp(dot(axis, cubeDirection(id.z, corner / float(p.faceSize))), -1.0, 1.0)));
-    }
+    vec3 axis;
+    float spread;
+    texelBlockCone(id.z, lo, hi, p.faceSize, axis, spread);
     vec3 sum = vec3(0.0);
     float wsum = 0.0;
     // The workgroup walks the source texels in tiles of 64 held in shared memory: each texel is
@@ -58,8 +55,7 @@ void main() {
     for (uint base = 0u; base < total; base += 64u) {
         // A tile entirely behind every direction of the group adds nothing (both kernels carry
         // max(0, n.l)): about half the sphere is skipped.
-        vec4 cone = tileCones[base / 64u];
-        if (dot(axis, cone.xyz) <= -sin(min(spread + cone.w, 0.5 * PI))) continue;
+        if (conesFacingAway(axis, spread, tileCones[base / 64u])) continue;
         uint t = base + gl_LocalInvocationIndex;
         if (t < total) {
             tileDir[gl_LocalInvocationIndex] = texels[t];

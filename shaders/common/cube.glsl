@@ -21,6 +21,24 @@ vec3 cubeDirectionUnnormalized(uint face, vec2 st) {
 
 vec3 cubeDirection(uint face, vec2 st) { return normalize(cubeDirectionUnnormalized(face, st)); }
 
+// The cone (axis, half-angle) holding the directions of texels [lo, hi) of one face of a
+// faceSize cube: a compute workgroup's outputs, for skipping sources none of them can see.
+void texelBlockCone(uint face, uvec2 lo, uvec2 hi, uint faceSize, out vec3 axis, out float spread) {
+    axis = cubeDirection(face, (vec2(lo + hi) * 0.5) / float(faceSize));
+    spread = 0.0;
+    for (uint k = 0u; k < 4u; ++k) {
+        vec2 corner = vec2((k & 1u) != 0u ? hi.x : lo.x, (k & 2u) != 0u ? hi.y : lo.y);
+        spread = max(spread, acos(clamp(dot(axis, cubeDirection(face, corner / float(faceSize))), -1.0, 1.0)));
+    }
+}
+
+// True when every direction of cone (axis, spread) is at or below the horizon of every
+// direction of cone c (xyz, half-angle w): max(0, n.l) is then 0 throughout.
+bool conesFacingAway(vec3 axis, float spread, vec4 c) {
+    float s = spread + c.w;
+    return s < 0.5 * 3.14159265358979 && dot(axis, c.xyz) <= -sin(s);
+}
+
 // Solid angle of the face region [x0,x1]x[y0,y1] in face coordinates (-1..1), exact:
 // the integral of the area element over a rectangle has the closed form atan(xy/sqrt(x^2+y^2+1)).
 float cubeAreaElement(float x, float y) { return atan(x * y, sqrt(x * x + y * y + 1.0)); }

@@ -61,7 +61,7 @@ struct Baker::Pipelines {
                    sizeof(ConvolvePush)),
           interpolatePrefilter(d, "bake/interpolate_prefilter.comp",
                                {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
-                                VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+                                VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
                                sizeof(InterpolatePrefilterPush)),
           convolveExact(
               d, "bake/convolve_exact.comp",
@@ -236,6 +236,8 @@ BakeResult Baker::bakeTexture(std::shared_ptr<const gpu::Texture> equirect, cons
     result.brightTexels = bright.count();
     result.brightEnergyFraction = bright.energyFraction;
     auto lightBuf = tableBuffer(device_, bright.table);
+    // 1e-5 rad on top: the float directions the shader tests against, not the double ones.
+    auto lightCones = tableBuffer(device_, directionCones(bright.table, 8, 1e-5));
 
     // Pass 2: irradiance.
     auto irradiance = pool_->allocCubemap(settings.irradianceSize, kWorkFormat, 1, kCubeUsage);
@@ -327,7 +329,7 @@ BakeResult Baker::bakeTexture(std::shared_ptr<const gpu::Texture> equirect, cons
             interpolateSet = p_->interpolatePrefilter.makeSet(
                 {DescriptorWrite::sampled(coarse->view(), p_->cubeSampler, kGeneral),
                  DescriptorWrite::storageImage(prefiltered->storageView(m)),
-                 DescriptorWrite::storageBuffer(lightBuf->handle())});
+                 DescriptorWrite::storageBuffer(lightBuf->handle()), DescriptorWrite::storageBuffer(lightCones->handle())});
         result.passes.push_back(runPass(fmt::format("prefilter_mip{}", m), [&](VkCommandBuffer cmd) {
             if (coarse) gpu::imageBarrier(cmd, *coarse, VK_IMAGE_LAYOUT_UNDEFINED, kGeneral);
             p_->convolve.bind(cmd, set, &push, sizeof push);

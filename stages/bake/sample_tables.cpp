@@ -97,23 +97,27 @@ std::vector<float> cubeTexelTable(std::uint32_t size) {
 }
 
 std::vector<float> cubeTileCones(std::uint32_t size) {
-    std::vector<float> texels = cubeTexelTable(size), out;
-    const std::size_t n = texels.size() / 4;
     // A texel's corners lie within ~(pi/2)/size * sqrt(2) of its centre near a face centre and
     // less elsewhere; 1.2x that is a safe angular radius for every texel.
     const double texelRadius = 1.2 * std::sqrt(2.0) * (std::numbers::pi / 2.0) / size;
+    return directionCones(cubeTexelTable(size), 4, texelRadius);
+}
+
+std::vector<float> directionCones(const std::vector<float>& table, std::size_t stride, double extraRadius) {
+    std::vector<float> out;
+    const std::size_t n = table.size() / stride;
+    auto dir = [&](std::size_t i) { return glm::dvec3(table[stride * i], table[stride * i + 1], table[stride * i + 2]); };
     for (std::size_t base = 0; base < n; base += 64) {
-        std::size_t end = std::min(n, base + 64);
-        glm::dvec3 axis(0.0);
+        const std::size_t end = std::min(n, base + 64);
+        glm::dvec3 sum(0.0);
+        for (std::size_t i = base; i < end; ++i) sum += dir(i);
+        // Directions that cancel out have no useful axis: a cone of the whole sphere.
+        const double len = glm::length(sum);
+        const glm::dvec3 axis = len > 1e-9 ? sum / len : glm::dvec3(0, 0, 1);
+        double spread = len > 1e-9 ? 0.0 : std::numbers::pi;
         for (std::size_t i = base; i < end; ++i)
-            axis += glm::dvec3(texels[4 * i], texels[4 * i + 1], texels[4 * i + 2]);
-        axis = glm::normalize(axis);
-        double spread = 0;
-        for (std::size_t i = base; i < end; ++i) {
-            glm::dvec3 d(texels[4 * i], texels[4 * i + 1], texels[4 * i + 2]);
-            spread = std::max(spread, std::acos(std::clamp(glm::dot(axis, d), -1.0, 1.0)));
-        }
-        out.insert(out.end(), {float(axis.x), float(axis.y), float(axis.z), float(spread + texelRadius)});
+            spread = std::max(spread, std::acos(std::clamp(glm::dot(axis, dir(i)), -1.0, 1.0)));
+        out.insert(out.end(), {float(axis.x), float(axis.y), float(axis.z), float(spread + extraRadius)});
     }
     return out;
 }

@@ -47,6 +47,9 @@ std::vector<float> cubeTexelTable(std::uint32_t size);
 // For each run of 64 consecutive entries of cubeTexelTable: (axis xyz, half-angle) of a cone
 // holding every texel of the run entirely (centres plus each texel's angular radius).
 std::vector<float> cubeTileCones(std::uint32_t size);
+// For each run of 64 consecutive entries of `table` (each `stride` floats, a direction first):
+// (axis xyz, half-angle) of a cone holding their directions, widened by `extraRadius`.
+std::vector<float> directionCones(const std::vector<float>& table, std::size_t stride, double extraRadius);
 
 // Gauss-Legendre nodes and weights on [0, 1] (n points; exact for polynomials of degree 2n - 1).
 std::vector<std::pair<double, double>> gaussLegendre(std::uint32_t n);
