@@ -1,7 +1,7 @@
 // The exact GGX sum of the bright texels taken out of the sampled environment
 // (light_extraction.h), shared by the sampled prefilter (convolve.comp) and by its interpolation
 // to full size (interpolate_prefilter.comp). The including shader declares `lights[]`: pairs of
-// (direction, solid angle), (rgb, 0).
+// (direction, solid angle), (rgb, 0), and `lightCones[]`: per run of 64, (axis, half-angle).
 #ifndef HELIOGRAPH_BRIGHT_TEXELS_GLSL
 #define HELIOGRAPH_BRIGHT_TEXELS_GLSL
 
@@ -16,6 +16,20 @@ vec3 brightTexelSum(vec3 n, float alpha, uint first, uint end) {
         float t = 0.5 * (1.0 + c) * (a2 - 1.0) + 1.0;
         direct += lights[2u * j + 1u].rgb * (a2 / (PI * t * t) * c * dw.w);
     }
+    return direct;
+}
+
+// The same sum over the bright texels the workgroup's texels can see: runs of 64 entirely below
+// the horizon of every texel of the workgroup add exactly nothing and are skipped (about half).
+vec3 visibleBrightTexelSum(vec3 n, float alpha, uint count, uint face, uint faceSize) {
+    uvec2 lo = gl_WorkGroupID.xy * 8u, hi = min(lo + 8u, uvec2(faceSize));
+    vec3 axis;
+    float spread;
+    texelBlockCone(face, lo, hi, faceSize, axis, spread);
+    vec3 direct = vec3(0.0);
+    for (uint base = 0u; base < count; base += 64u)
+        if (!conesFacingAway(axis, spread, lightCones[base / 64u]))
+            direct += brightTexelSum(n, alpha, base, min(base + 64u, count));
     return direct;
 }
 

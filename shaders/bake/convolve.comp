@@ -18,6 +18,7 @@ layout(binding = 0) uniform samplerCube env;
 layout(binding = 1, rgba32f) uniform writeonly image2DArray dst;
 layout(std430, binding = 2) readonly buffer Samples { vec4 samples[]; };  // (dir.xyz, lod), (w, 0, 0, 0)
 layout(std430, binding = 3) readonly buffer Lights { vec4 lights[]; };  // (dir, solid angle), (rgb, 0)
+layout(std430, binding = 4) readonly buffer LightCones { vec4 lightCones[]; };  // per 64 lights: (axis, half-angle)
 layout(push_constant) uniform Push { ConvolvePush p; };
 #include "bright_texels.glsl"
 
@@ -45,7 +46,7 @@ void main() {
         sum += w * textureLod(env, l, dl.w).rgb;
     }
     sum *= p.weightScale;
-    if (p.lightCount > 0u) sum += brightTexelSum(n, p.alpha, 0u, p.lightCount) * p.lightScale;
+    if (p.lightCount > 0u) sum += visibleBrightTexelSum(n, p.alpha, p.lightCount, id.z, p.faceSize) * p.lightScale;
     if (p.logOutput != 0u) sum = log(max(sum, vec3(1e-30)));
     imageStore(dst, ivec3(id), vec4(sum, 1.0));
 }

@@ -25,16 +25,6 @@ void main() {
     if (id.x >= p.faceSize || id.y >= p.faceSize) return;
     vec3 n = cubeDirection(id.z, (vec2(id.xy) + 0.5) / float(p.faceSize));
     vec3 sum = exp(textureLod(coarse, n, 0.0).rgb);
-    // Runs of 64 bright texels entirely below the horizon of the workgroup's texels add exactly
-    // nothing and are skipped: about half of them.
-    uvec2 lo = gl_WorkGroupID.xy * 8u, hi = min(lo + 8u, uvec2(p.faceSize));
-    vec3 axis;
-    float spread;
-    texelBlockCone(id.z, lo, hi, p.faceSize, axis, spread);
-    vec3 direct = vec3(0.0);
-    for (uint base = 0u; base < p.lightCount; base += 64u)
-        if (!conesFacingAway(axis, spread, lightCones[base / 64u]))
-            direct += brightTexelSum(n, p.alpha, base, min(base + 64u, p.lightCount));
-    sum += direct * p.lightScale;
+    if (p.lightCount > 0u) sum += visibleBrightTexelSum(n, p.alpha, p.lightCount, id.z, p.faceSize) * p.lightScale;
     imageStore(dst, ivec3(id), vec4(sum, 1.0));
 }

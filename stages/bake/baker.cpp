@@ -57,7 +57,8 @@ struct Baker::Pipelines {
                       sizeof(SplitBrightPush)),
           convolve(d, "bake/convolve.comp",
                    {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
-                    VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+                    VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                    VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
                    sizeof(ConvolvePush)),
           interpolatePrefilter(d, "bake/interpolate_prefilter.comp",
                                {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
@@ -270,6 +271,7 @@ BakeResult Baker::bakeTexture(std::shared_ptr<const gpu::Texture> equirect, cons
         VkDescriptorSet set = p_->convolve.makeSet({DescriptorWrite::sampled(env->view(), p_->cubeSampler, kGeneral),
                                                     DescriptorWrite::storageImage(irradiance->storageView(0)),
                                                     DescriptorWrite::storageBuffer(buf->handle()),
+                                                    DescriptorWrite::storageBuffer(noLights->handle()),
                                                     DescriptorWrite::storageBuffer(noLights->handle())});
         ConvolvePush push{settings.irradianceSize,
                           table.count,
@@ -315,7 +317,8 @@ BakeResult Baker::bakeTexture(std::shared_ptr<const gpu::Texture> equirect, cons
         VkDescriptorSet set = p_->convolve.makeSet(
             {DescriptorWrite::sampled(residualEnv->view(), p_->cubeSampler, kGeneral),
              DescriptorWrite::storageImage(coarse ? coarse->storageView(0) : prefiltered->storageView(m)),
-             DescriptorWrite::storageBuffer(buf->handle()), DescriptorWrite::storageBuffer(lightBuf->handle())});
+             DescriptorWrite::storageBuffer(buf->handle()), DescriptorWrite::storageBuffer(lightBuf->handle()),
+             DescriptorWrite::storageBuffer(lightCones->handle())});
         ConvolvePush push{evalSize,
                           table.count,
                           settings.rotatePerTexel ? 1u : 0u,
