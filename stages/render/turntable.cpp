@@ -230,6 +230,8 @@ void TurntableRenderer::Impl::setScene(const scene::Scene& scene, const RenderSe
     const std::uint32_t shadowSize = settings.shadowMapSize
                                          ? settings.shadowMapSize
                                          : std::clamp(2 * std::max(settings.width, settings.height), 512u, 2048u);
+    // Whether any light casts a shadow (the key light's direction does not change that).
+    const LightSetup lightCheck = buildLights(lights, settings, glm::dvec3(0, 1, 0));
     // Shadow casters may be coarser than the render (shadow_casters.h): within a quarter texel,
     // in each mesh's own units at the largest scale any instance gives it.
     std::map<int, double> casterTolerance;
@@ -250,7 +252,7 @@ void TurntableRenderer::Impl::setScene(const scene::Scene& scene, const RenderSe
         if (tri.indices.empty()) continue;
         const std::size_t ranges = tri.ranges.size();
         meshes.emplace(index, uploadMesh(device, std::move(tri)));
-        if (!settings.coarseShadowCasters || !settings.shadows) continue;
+        if (!settings.coarseShadowCasters || !lightCheck.shadowedDirection) continue;
         auto caster = coarserShadowCaster(scene.meshes[index], settings.complexity, casterTolerance.at(index), opts);
         if (caster && caster->ranges.size() == ranges) shadowCasters.emplace(index, uploadMesh(device, std::move(*caster)));
     }
@@ -276,7 +278,7 @@ void TurntableRenderer::Impl::setScene(const scene::Scene& scene, const RenderSe
         }
     }
 
-    for (auto& w : buildLights(lights, settings, glm::dvec3(0, 1, 0)).warnings) warnings.push_back(w);
+    for (auto& w : lightCheck.warnings) warnings.push_back(w);
 
     // Uniform buffers.
     const VkDeviceSize align = device->properties().limits.minUniformBufferOffsetAlignment;
