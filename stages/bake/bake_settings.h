@@ -83,7 +83,6 @@ BakePlan planBake(const BakeSettings& settings, std::uint32_t sourceWidth, std::
 // settings (planBake's gpuBytes), or 0 when not even 2x1 fits.
 std::uint32_t largestLatLongHeight(const BakeSettings& settings, std::uint64_t budgetBytes);
 
-// Roughness of prefiltered mip i of n (the mapping the renderer inverts: mip = r (n - 1)).
 // The source mip size an exact GGX sum needs at `roughness` (the lobe must span >= ~4 texels),
 // or 0 when that would exceed `maxSize` and importance sampling is used instead.
 std::uint32_t exactSourceSize(double roughness, std::uint32_t maxSize, std::uint32_t envSize);
@@ -106,6 +105,7 @@ inline constexpr double kMaxInterpolatedHorizonSlope = 1e-3;
 // where D falls to half its peak, cos^2 = (1 - sqrt2 a^2) / (1 - a^2); pi for wider lobes.
 double ggxLobeHalfWidth(double alpha);
 
+// Roughness of prefiltered mip i of n (the mapping the renderer inverts: mip = r (n - 1)).
 inline double mipRoughness(std::uint32_t mip, std::uint32_t mipCount) {
     return mipCount > 1 ? double(mip) / double(mipCount - 1) : 0.0;
 }

@@ -308,6 +308,9 @@ TEST(RenderCli, SkyTurnsTheEnvironmentSeenThroughTheNamedCamera) {
     EXPECT_NE(slurp(dir / "named" / frameName(1)), slurp(dir / "framed" / frameName(1)));
 }
 
+// The sum of an image's mean R, G and B codes.
+double luminance(const Image& im) { return im.mean(0) + im.mean(1) + im.mean(2); }
+
 // Tone mapping and exposure are monotonic: +2 EV is brighter, -2 EV darker; each tone mapper is
 // its own curve.
 TEST(RenderCli, TonemapAndExposureChangeTheImage) {
@@ -336,7 +339,6 @@ TEST(RenderCli, TonemapAndExposureChangeTheImage) {
     EXPECT_FALSE(neutral == none);
     EXPECT_FALSE(neutral == aces);
     EXPECT_FALSE(none == aces);
-    auto luminance = [](const Image& im) { return im.mean(0) + im.mean(1) + im.mean(2); };
     EXPECT_GT(luminance(brighter), luminance(neutral) + 3);
     EXPECT_LT(luminance(darker), luminance(neutral) - 3);
 }
@@ -367,7 +369,6 @@ TEST(RenderCli, SeedShadingIsDarkerThanTheEnergyCompensatedDefault) {
     RunResult compensated = run("multiscatter", {}), seed = run("seed", {"--shading", "seed"});
     ASSERT_EQ(compensated.status, 0) << describe(compensated);
     ASSERT_EQ(seed.status, 0) << describe(seed);
-    auto luminance = [](const Image& im) { return im.mean(0) + im.mean(1) + im.mean(2); };
     EXPECT_GT(luminance(readImage(dir / "multiscatter" / frameName(1))),
               luminance(readImage(dir / "seed" / frameName(1))) + 1.0);
     RunResult bad = run("bad", {"--shading", "physically"});
