@@ -201,6 +201,10 @@ std::shared_ptr<Device> Device::create(const DeviceOptions& options) {
     features.features.samplerAnisotropy = supported.samplerAnisotropy;
     features.features.imageCubeArray = supported.imageCubeArray;
     features.features.shaderStorageImageWriteWithoutFormat = supported.shaderStorageImageWriteWithoutFormat;
+    // gl_PrimitiveID in a fragment shader (the renderer's visibility buffer) needs the Geometry
+    // capability, which this feature enables; without it the renderer shades forward.
+    features.features.geometryShader = supported.geometryShader;
+    d->enabledFeatures_ = features.features;
 
     VkDeviceCreateInfo di{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
     di.pNext = &features;

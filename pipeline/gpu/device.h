@@ -46,6 +46,8 @@ public:
     const VkPhysicalDeviceMemoryProperties& memoryProperties() const { return memoryProperties_; }
     const PhysicalDeviceInfo& info() const { return info_; }
     bool isCpu() const { return properties_.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU; }
+    // The optional features enabled when the device offered them.
+    const VkPhysicalDeviceFeatures& enabledFeatures() const { return enabledFeatures_; }
 
     // Index of a memory type allowed by `typeBits` with all of `flags`; throws if none.
     std::uint32_t memoryType(std::uint32_t typeBits, VkMemoryPropertyFlags flags) const;
@@ -77,6 +79,7 @@ private:
     VkCommandPool commandPool_ = VK_NULL_HANDLE;
     VkPhysicalDeviceProperties properties_{};
     VkPhysicalDeviceMemoryProperties memoryProperties_{};
+    VkPhysicalDeviceFeatures enabledFeatures_{};
     PhysicalDeviceInfo info_;
     std::atomic<std::uint64_t> validationErrors_{0};
     std::atomic<std::uint64_t> validationWarnings_{0};

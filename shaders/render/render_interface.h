@@ -72,7 +72,10 @@ struct FrameUniforms {
 struct DrawUniforms {
     mat4 model;
     mat4 normalMatrix;  // inverse transpose of model's upper 3x3
-    vec4 flags;         // x: 1 multiply base colour by vertex colour, 2 replace it; y: double-sided
+    vec4 flags;         // x: 1 multiply base colour by vertex colour, 2 replace it; y: double-sided;
+                        // z: 1 = the transform mirrors (clockwise front faces)
+    ivec4 ids;          // visibility buffer: x first triangle id of the draw, y its first index and
+                        // z its first vertex in the shared buffers, w its material
 };
 
 struct LightData {
@@ -110,6 +113,22 @@ struct MaterialUniforms {
 struct DisplayPush {
     ivec4 size;   // x, y: image size; z: TONEMAP_*
     vec4 params;  // x: exposure scale 2^EV
+};
+
+// The visibility buffer's shading pass (visibility_shade.comp): set 1 of its layout.
+#define VIS_BINDING_IDS 0         // per-sample triangle id + 1 (0: background), R32_SFLOAT
+#define VIS_BINDING_DRAWS 1       // DrawUniforms of every draw, drawStride apart
+#define VIS_BINDING_INDICES 2
+#define VIS_BINDING_POSITIONS 3
+#define VIS_BINDING_ATTRIBUTES 4  // render::VertexAttributes, 13 floats a vertex
+#define VIS_BINDING_OUTPUT 5      // the resolved linear target
+#define VIS_MAX_SAMPLES 8
+#define VIS_MAX_TRIANGLES 16777215  // ids are exact integers in a float below 2^24
+
+struct VisShadePush {
+    ivec4 pass;  // x: material shaded (-1: the background pass), y: draws, z: samples per pixel,
+                 // w: drawStride in vec4s
+    ivec4 rect;  // x, y: first pixel, z, w: size of the region dispatched
 };
 
 struct ShadowPush {

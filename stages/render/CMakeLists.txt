@@ -8,7 +8,8 @@ add_library(heliograph_render STATIC
   shadow_casters.cpp
   attachments.cpp
   view_setup.cpp
-  tonemap.cpp)
+  tonemap.cpp
+  visibility_pass.cpp)
 target_include_directories(heliograph_render PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(heliograph_render
   PUBLIC heliograph_environment heliograph_gpu heliograph_scene heliograph_core glm::glm

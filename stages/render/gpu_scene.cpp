@@ -38,33 +38,55 @@ void fillNormals(scene::TriangleMesh& m) {
 
 }  // namespace
 
-GpuMesh uploadMesh(std::shared_ptr<const gpu::Device> device, scene::TriangleMesh m) {
-    GpuMesh g;
-    const std::size_t n = m.positions.size();
-    if (m.normals.size() != n) fillNormals(m);
-    std::vector<VertexAttributes> attrs(n);
-    glm::dvec3 lo(1e300), hi(-1e300);
-    for (std::size_t i = 0; i < n; ++i) {
-        VertexAttributes& a = attrs[i];
-        a.normal = m.normals[i];
-        a.uv = i < m.uvs.size() ? m.uvs[i] : glm::vec2(0.0f);
-        a.tangent = i < m.tangents.size() ? m.tangents[i] : glm::vec4(0.0f);
-        a.color = i < m.colors.size() ? m.colors[i] : glm::vec4(1.0f);
-        lo = glm::min(lo, glm::dvec3(m.positions[i]));
-        hi = glm::max(hi, glm::dvec3(m.positions[i]));
+std::vector<GpuMesh> uploadMeshes(std::shared_ptr<const gpu::Device> device, std::vector<scene::TriangleMesh> meshes,
+                                  VkBufferUsageFlags extraUsage) {
+    std::vector<GpuMesh> out(meshes.size());
+    std::vector<glm::vec3> positions;
+    std::vector<VertexAttributes> attrs;
+    std::vector<std::uint32_t> indices;
+    for (std::size_t k = 0; k < meshes.size(); ++k) {
+        scene::TriangleMesh& m = meshes[k];
+        GpuMesh& g = out[k];
+        const std::size_t n = m.positions.size();
+        if (m.normals.size() != n) fillNormals(m);
+        g.vertexBase = static_cast<std::uint32_t>(positions.size());
+        g.indexBase = static_cast<std::uint32_t>(indices.size());
+        glm::dvec3 lo(1e300), hi(-1e300);
+        for (std::size_t i = 0; i < n; ++i) {
+            VertexAttributes a;
+            a.normal = m.normals[i];
+            a.uv = i < m.uvs.size() ? m.uvs[i] : glm::vec2(0.0f);
+            a.tangent = i < m.tangents.size() ? m.tangents[i] : glm::vec4(0.0f);
+            a.color = i < m.colors.size() ? m.colors[i] : glm::vec4(1.0f);
+            attrs.push_back(a);
+            lo = glm::min(lo, glm::dvec3(m.positions[i]));
+            hi = glm::max(hi, glm::dvec3(m.positions[i]));
+        }
+        g.center = n ? (lo + hi) * 0.5 : glm::dvec3(0.0);
+        g.lo = n ? lo : glm::dvec3(0.0);
+        g.hi = n ? hi : glm::dvec3(0.0);
+        positions.insert(positions.end(), m.positions.begin(), m.positions.end());
+        indices.insert(indices.end(), m.indices.begin(), m.indices.end());
+        g.ranges = m.ranges;
+        if (g.ranges.empty() && !m.indices.empty())
+            g.ranges.push_back({0, static_cast<std::uint32_t>(m.indices.size()), -1});
+        g.vertexCount = static_cast<std::uint32_t>(n);
+        g.triangleCount = m.indices.size() / 3;
+        g.hasColors = !m.colors.empty();
+        g.doubleSided = m.doubleSided;
+        m = scene::TriangleMesh{};  // the copy above is the only one kept on the host until upload
     }
-    g.center = n ? (lo + hi) * 0.5 : glm::dvec3(0.0);
-    g.positions = makeBuffer(device, m.positions, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
-    g.attributes = makeBuffer(device, attrs, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
-    g.indices = makeBuffer(device, m.indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
-    g.ranges = m.ranges;
-    if (g.ranges.empty() && !m.indices.empty())
-        g.ranges.push_back({0, static_cast<std::uint32_t>(m.indices.size()), -1});
-    g.vertexCount = static_cast<std::uint32_t>(n);
-    g.triangleCount = m.indices.size() / 3;
-    g.hasColors = !m.colors.empty();
-    g.doubleSided = m.doubleSided;
-    return g;
+    std::shared_ptr<gpu::Buffer> p = makeBuffer(device, positions, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | extraUsage);
+    std::shared_ptr<gpu::Buffer> a = makeBuffer(device, attrs, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | extraUsage);
+    std::shared_ptr<gpu::Buffer> i = makeBuffer(device, indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT | extraUsage);
+    for (GpuMesh& g : out) g.positions = p, g.attributes = a, g.indices = i;
+    return out;
+}
+
+GpuMesh uploadMesh(std::shared_ptr<const gpu::Device> device, scene::TriangleMesh m) {
+    std::vector<scene::TriangleMesh> one;
+    one.push_back(std::move(m));
+    return std::move(uploadMeshes(std::move(device), std::move(one), 0).front());
 }
 
 // ---------------------------------------------------------------------------------------------

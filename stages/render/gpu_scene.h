@@ -24,21 +24,30 @@ struct VertexAttributes {
 };
 static_assert(sizeof(VertexAttributes) == 52);  // 3+2+4+4 floats
 
+// A mesh's place in vertex and index buffers that several meshes may share (uploadMeshes): its
+// vertices start at vertexBase, its indices (relative to vertexBase) at indexBase.
 struct GpuMesh {
-    std::unique_ptr<gpu::Buffer> positions;
-    std::unique_ptr<gpu::Buffer> attributes;
-    std::unique_ptr<gpu::Buffer> indices;
+    std::shared_ptr<gpu::Buffer> positions;
+    std::shared_ptr<gpu::Buffer> attributes;
+    std::shared_ptr<gpu::Buffer> indices;
+    std::uint32_t vertexBase = 0, indexBase = 0;
     std::vector<scene::TriangleMesh::Range> ranges;
     std::uint32_t vertexCount = 0;
     std::uint64_t triangleCount = 0;
     bool hasColors = false;
     bool doubleSided = false;
     glm::dvec3 center{0.0};  // object-space bounds centre (for sorting blended draws)
+    glm::dvec3 lo{0.0}, hi{0.0};  // object-space bounds
 };
 
 // Fills missing normals (area-weighted), a missing uv set (zeros), tangents and colours with
 // neutral defaults, then uploads.
 GpuMesh uploadMesh(std::shared_ptr<const gpu::Device> device, scene::TriangleMesh mesh);
+// The same for several meshes into one position, one attribute and one index buffer, so a
+// compute pass can fetch any drawn triangle's vertices (the visibility buffer's shading);
+// `extraUsage` is added to each buffer's usage (VK_BUFFER_USAGE_STORAGE_BUFFER_BIT for that).
+std::vector<GpuMesh> uploadMeshes(std::shared_ptr<const gpu::Device> device, std::vector<scene::TriangleMesh> meshes,
+                                  VkBufferUsageFlags extraUsage);
 
 // One decoded image in a sampler-ready form (RGBA8, sRGB or linear, full mip chain).
 struct GpuTexture {

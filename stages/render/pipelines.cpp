@@ -28,21 +28,39 @@ VkDescriptorSetLayoutBinding binding(std::uint32_t b, VkDescriptorType type, VkS
 
 RenderPipelines::RenderPipelines(std::shared_ptr<const gpu::Device> device) : device_(std::move(device)) {
     VkDevice d = device_->handle();
-    const VkShaderStageFlags vf = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
-    frameLayout = makeSetLayout(d, {binding(0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, vf)});
-    drawLayout = makeSetLayout(d, {binding(0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, vf)});
-    lightsLayout = makeSetLayout(d, {binding(0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT)});
+    // Frame, lights and material sets are shared with the visibility buffer's compute shading.
+    const VkShaderStageFlags fc = VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT;
+    const VkShaderStageFlags vfc = VK_SHADER_STAGE_VERTEX_BIT | fc;
+    frameLayout = makeSetLayout(d, {binding(0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, vfc)});
+    drawLayout = makeSetLayout(
+        d, {binding(0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT)});
+    lightsLayout = makeSetLayout(d, {binding(0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, fc)});
     std::vector<VkDescriptorSetLayoutBinding> material;
     for (std::uint32_t b = 0; b <= BINDING_BRDF_LUT; ++b)
-        material.push_back(binding(b, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT));
-    material.push_back(binding(BINDING_MATERIAL, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_FRAGMENT_BIT));
+        material.push_back(binding(b, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, fc));
+    material.push_back(binding(BINDING_MATERIAL, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, fc));
     materialLayout = makeSetLayout(d, material);
+    const VkShaderStageFlags cs = VK_SHADER_STAGE_COMPUTE_BIT;
+    visibilityLayout = makeSetLayout(d, {binding(VIS_BINDING_IDS, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, cs),
+                                         binding(VIS_BINDING_DRAWS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, cs),
+                                         binding(VIS_BINDING_INDICES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, cs),
+                                         binding(VIS_BINDING_POSITIONS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, cs),
+                                         binding(VIS_BINDING_ATTRIBUTES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, cs),
+                                         binding(VIS_BINDING_OUTPUT, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, cs)});
 
     std::array<VkDescriptorSetLayout, 4> sets = {frameLayout, drawLayout, lightsLayout, materialLayout};
     VkPipelineLayoutCreateInfo pl{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
     pl.setLayoutCount = static_cast<std::uint32_t>(sets.size());
     pl.pSetLayouts = sets.data();
     VK_CHECK(vkCreatePipelineLayout(d, &pl, nullptr, &pbrLayout));
+    setCounts_.push_back(pl.setLayoutCount);
+
+    std::array<VkDescriptorSetLayout, 4> visSets = {frameLayout, visibilityLayout, lightsLayout, materialLayout};
+    VkPushConstantRange visPush{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(gpu_layout::VisShadePush)};
+    pl.pSetLayouts = visSets.data();
+    pl.pushConstantRangeCount = 1;
+    pl.pPushConstantRanges = &visPush;
+    VK_CHECK(vkCreatePipelineLayout(d, &pl, nullptr, &visibilityShadeLayout));
     setCounts_.push_back(pl.setLayoutCount);
 
     VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(gpu_layout::ShadowPush)};
@@ -63,6 +81,11 @@ RenderPipelines::RenderPipelines(std::shared_ptr<const gpu::Device> device) : de
     shadowVert_ = module("render/shadow.vert");
     shadowMaskedVert_ = module("render/shadow_masked.vert");
     shadowMaskedFrag_ = module("render/shadow_masked.frag");
+    visibilityVert_ = module("render/visibility.vert");
+    visibilityFrag_ = module("render/visibility.frag");
+    visibilityMaskedFrag_ = module("render/visibility_masked.frag");
+    visibilityShadeMs_ = module("render/visibility_shade.comp");
+    visibilityShade1x_ = module("render/visibility_shade_1x.comp");
     shadow = buildShadow(false);
     shadowMasked = buildShadow(true);
 }
@@ -76,7 +99,8 @@ RenderPipelines::~RenderPipelines() {
     vkDestroyPipelineLayout(d, pbrLayout, nullptr);
     vkDestroyPipelineLayout(d, shadowLayout, nullptr);
     vkDestroyPipelineLayout(d, shadowMaskedLayout, nullptr);
-    for (VkDescriptorSetLayout l : {frameLayout, drawLayout, lightsLayout, materialLayout})
+    vkDestroyPipelineLayout(d, visibilityShadeLayout, nullptr);
+    for (VkDescriptorSetLayout l : {frameLayout, drawLayout, lightsLayout, materialLayout, visibilityLayout})
         vkDestroyDescriptorSetLayout(d, l, nullptr);
 }
 
@@ -95,8 +119,12 @@ void RenderPipelines::destroyColorPipelines() {
     VkDevice d = device_->handle();
     for (auto& [key, p] : color_) vkDestroyPipeline(d, p, nullptr);
     color_.clear();
+    for (auto& [key, p] : visibility_) vkDestroyPipeline(d, p, nullptr);
+    visibility_.clear();
     vkDestroyPipeline(d, background, nullptr);
     background = VK_NULL_HANDLE;
+    for (auto& [key, p] : visibilityShade_) vkDestroyPipeline(d, p, nullptr);
+    visibilityShade_.clear();
 }
 
 void RenderPipelines::ensureSamples(VkSampleCountFlagBits s) {
@@ -104,6 +132,19 @@ void RenderPipelines::ensureSamples(VkSampleCountFlagBits s) {
     destroyColorPipelines();
     samples = s;
     background = buildColor(false, true, FEATURE_ALL);
+}
+
+VkPipeline RenderPipelines::visibilityShade(int features) {
+    auto it = visibilityShade_.find(features);
+    if (it != visibilityShade_.end()) return it->second;
+    return visibilityShade_[features] = buildVisibilityShade(features);
+}
+
+VkPipeline RenderPipelines::visibility(bool masked, int features) {
+    const int key = (masked ? features : 0) * 2 + (masked ? 1 : 0);
+    auto it = visibility_.find(key);
+    if (it != visibility_.end()) return it->second;
+    return visibility_[key] = buildVisibility(masked, features);
 }
 
 VkPipeline RenderPipelines::color(bool blended, int features) {
@@ -231,6 +272,40 @@ VkPipeline RenderPipelines::buildColor(bool blended, bool backgroundPass, int fe
     g.rendering.pColorAttachmentFormats = &color;
     // Cull mode and winding are dynamic per draw (double-sided materials, mirroring transforms).
     return g.create(device_->handle(), stages, backgroundPass ? emptyInput : vi.state, pbrLayout);
+}
+
+VkPipeline RenderPipelines::buildVisibility(bool masked, int features) {
+    std::vector<VkPipelineShaderStageCreateInfo> stages = {
+        stage(VK_SHADER_STAGE_VERTEX_BIT, masked ? pbrVert_ : visibilityVert_),
+        stage(VK_SHADER_STAGE_FRAGMENT_BIT, masked ? visibilityMaskedFrag_ : visibilityFrag_)};
+    VkSpecializationMapEntry entry{0, 0, sizeof(int)};
+    VkSpecializationInfo spec{1, &entry, sizeof(int), &features};
+    if (masked)
+        for (auto& st : stages) st.pSpecializationInfo = &spec;
+    VertexInput vi(masked);
+    GraphicsState g;
+    g.dynamic.insert(g.dynamic.end(), {VK_DYNAMIC_STATE_CULL_MODE, VK_DYNAMIC_STATE_FRONT_FACE});
+    g.ms.rasterizationSamples = samples;
+    VkPipelineColorBlendAttachmentState ba{};
+    ba.colorWriteMask = VK_COLOR_COMPONENT_R_BIT;
+    g.cb.attachmentCount = 1;
+    g.cb.pAttachments = &ba;
+    VkFormat format = kVisibilityFormat;
+    g.rendering.colorAttachmentCount = 1;
+    g.rendering.pColorAttachmentFormats = &format;
+    return g.create(device_->handle(), stages, vi.state, pbrLayout);
+}
+
+VkPipeline RenderPipelines::buildVisibilityShade(int features) {
+    VkComputePipelineCreateInfo ci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+    ci.stage = stage(VK_SHADER_STAGE_COMPUTE_BIT, samples == VK_SAMPLE_COUNT_1_BIT ? visibilityShade1x_ : visibilityShadeMs_);
+    VkSpecializationMapEntry entry{0, 0, sizeof(int)};
+    VkSpecializationInfo spec{1, &entry, sizeof(int), &features};
+    ci.stage.pSpecializationInfo = &spec;
+    ci.layout = visibilityShadeLayout;
+    VkPipeline p = VK_NULL_HANDLE;
+    VK_CHECK(vkCreateComputePipelines(device_->handle(), VK_NULL_HANDLE, 1, &ci, nullptr, &p));
+    return p;
 }
 
 VkPipeline RenderPipelines::buildShadow(bool masked) {

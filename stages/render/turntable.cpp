@@ -20,6 +20,7 @@
 #include "stages/render/pipelines.h"
 #include "stages/render/tonemap.h"
 #include "stages/render/view_setup.h"
+#include "stages/render/visibility_pass.h"
 #include "stages/subdivide/refine.h"
 
 namespace heliograph::render {
@@ -40,6 +41,7 @@ struct Draw {
     bool blended = false;
     bool masked = false;         // alpha mask: the shadow pass tests the cutout too
     int features = FEATURE_ALL;  // the attributes its pipeline reads (FEATURE_* bits)
+    std::uint64_t firstTriangle = 0;  // visibility buffer id of its first triangle
 };
 
 VkDeviceSize alignUp(VkDeviceSize v, VkDeviceSize a) { return (v + a - 1) / a * a; }
@@ -99,6 +101,10 @@ struct TurntableRenderer::Impl {
     EnvironmentPtr boundEnv;  // keep-alive with the consumer: the sets point at its textures
     bool envWritten = false;
     std::unique_ptr<gpu::GpuTimer> timer;
+    std::unique_ptr<VisibilityPass> visibility;  // the main pass's visibility-buffer path
+    bool visibilityBound = false;                // its set matches the current targets and scene
+    std::string forwardReason;                   // why the scene must shade forward ("" if it need not)
+    std::string mainPass;                        // the last frame's: "visibility" or "forward (why)"
     // What the shadow map holds: re-rendering it is skipped while light and object stay put
     // (camera and environment spins), which halves the geometry work per frame on lavapipe.
     std::optional<std::pair<glm::dmat4, glm::dmat4>> shadowContents;
@@ -178,6 +184,12 @@ struct TurntableRenderer::Impl {
     void recordShadowPass(VkCommandBuffer cmd, const glm::dmat4& lightViewProj, const glm::dmat4& objectSpin);
     void recordMainPass(VkCommandBuffer cmd, const RenderSettings& settings, bool drawBackground,
                         const glm::vec4& clear, const std::vector<std::size_t>& order);
+    void recordVisibilityPass(VkCommandBuffer cmd, const RenderSettings& settings, const std::vector<std::size_t>& order);
+    void recordDraw(VkCommandBuffer cmd, std::size_t drawIndex, bool attributes);
+    void setMainViewport(VkCommandBuffer cmd, const RenderSettings& settings);
+    std::vector<VisibilityPass::MaterialRegion> materialRegions(const glm::dmat4& viewProj, const glm::dmat4& objectSpin,
+                                                                const RenderSettings& settings) const;
+    static bool mirrored(const Draw& d) { return glm::determinant(glm::dmat3(d.world)) < 0.0; }
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -242,6 +254,9 @@ void TurntableRenderer::Impl::setScene(const scene::Scene& scene, const RenderSe
         auto [it, fresh] = casterTolerance.emplace(inst.mesh, t);
         if (!fresh) it->second = std::min(it->second, t);
     }
+    // Every drawn mesh in one set of buffers, readable by the visibility buffer's shading.
+    std::vector<int> refinedIndex;
+    std::vector<scene::TriangleMesh> refined;
     for (const auto& [index, tangents] : wantTangents) {
         subdivide::RefineOptions opts;
         opts.wantTangents = tangents;
@@ -251,11 +266,14 @@ void TurntableRenderer::Impl::setScene(const scene::Scene& scene, const RenderSe
         if (tangents && tri.tangents.empty() && !tri.uvs.empty()) subdivide::computeTangents(tri);
         if (tri.indices.empty()) continue;
         const std::size_t ranges = tri.ranges.size();
-        meshes.emplace(index, uploadMesh(device, std::move(tri)));
+        refinedIndex.push_back(index);
+        refined.push_back(std::move(tri));
         if (!settings.coarseShadowCasters || !lightCheck.shadowedDirection) continue;
         auto caster = coarserShadowCaster(scene.meshes[index], settings.complexity, casterTolerance.at(index), opts);
         if (caster && caster->ranges.size() == ranges) shadowCasters.emplace(index, uploadMesh(device, std::move(*caster)));
     }
+    std::vector<GpuMesh> uploaded = uploadMeshes(device, std::move(refined), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    for (std::size_t k = 0; k < uploaded.size(); ++k) meshes.emplace(refinedIndex[k], std::move(uploaded[k]));
 
     const bool gltf = isGltf(scene.sourcePath);
     for (const auto& inst : scene.instances) {
@@ -280,6 +298,21 @@ void TurntableRenderer::Impl::setScene(const scene::Scene& scene, const RenderSe
 
     for (auto& w : lightCheck.warnings) warnings.push_back(w);
 
+    // Visibility ids: each draw's triangles numbered on from the previous draw's.
+    std::uint64_t triangles = 0;
+    for (Draw& d : draws) {
+        d.firstTriangle = triangles;
+        triangles += meshes.at(d.mesh).ranges[d.range].indexCount / 3;
+    }
+    forwardReason.clear();
+    if (!settings.visibilityBuffer)
+        forwardReason = "the visibility buffer is off";
+    else if (std::any_of(draws.begin(), draws.end(), [](const Draw& d) { return d.blended; }))
+        forwardReason = "the scene has alpha-blended materials";
+    else if (triangles > VIS_MAX_TRIANGLES)
+        forwardReason = fmt::format("{} triangles exceed the visibility buffer's {}", triangles, VIS_MAX_TRIANGLES);
+    visibilityBound = false;
+
     // Uniform buffers.
     const VkDeviceSize align = device->properties().limits.minUniformBufferOffsetAlignment;
     drawStride = alignUp(sizeof(gl::DrawUniforms), align);
@@ -287,7 +320,7 @@ void TurntableRenderer::Impl::setScene(const scene::Scene& scene, const RenderSe
     frameUbo = std::make_unique<gpu::Buffer>(device, sizeof(gl::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
     lightsUbo = std::make_unique<gpu::Buffer>(device, sizeof(gl::LightUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
     drawUbo = std::make_unique<gpu::Buffer>(device, drawStride * std::max<std::size_t>(1, draws.size()),
-                                            VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
+                                            VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
     materialUbo =
         std::make_unique<gpu::Buffer>(device, materialStride * materialCount, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
 
@@ -406,20 +439,28 @@ void TurntableRenderer::Impl::writeEnvironment(const EnvironmentPtr& env) {
 void TurntableRenderer::Impl::ensureTargets(const RenderSettings& s) {
     VkSampleCountFlagBits samples = sampleBits(supportedSamples(s.msaa));
     pipelines->ensureSamples(samples);
-    if (resolved && targetWidth == s.width && targetHeight == s.height && targetSamples == samples) return;
+    std::string unsupported = VisibilityPass::unsupportedReason(*device, samples);
+    const std::string& why = !forwardReason.empty() ? forwardReason : unsupported;
+    mainPass = why.empty() ? "visibility" : "forward (" + why + ")";
+    const bool forward = !why.empty();
+    if (resolved && targetWidth == s.width && targetHeight == s.height && targetSamples == samples &&
+        (msaaColor != nullptr) == (forward && samples != VK_SAMPLE_COUNT_1_BIT))
+        return;
     msaaColor.reset();
     depth.reset();
     resolved.reset();
+    visibilityBound = false;
     targetWidth = s.width, targetHeight = s.height, targetSamples = samples;
     resolved = std::make_unique<Attachment>(
         device, s.width, s.height, kColorFormat, VK_SAMPLE_COUNT_1_BIT,
         VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_STORAGE_BIT);
-    if (samples != VK_SAMPLE_COUNT_1_BIT)
+    if (forward && samples != VK_SAMPLE_COUNT_1_BIT)  // the visibility path shades into `resolved`
         msaaColor =
             std::make_unique<Attachment>(device, s.width, s.height, kColorFormat, samples,
                                          VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT);
     depth = std::make_unique<Attachment>(device, s.width, s.height, kDepthFormat, samples,
                                          VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT);
+
     readback =
         std::make_unique<gpu::Buffer>(device, VkDeviceSize(s.width) * s.height * 16, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
     displayBuffer =
@@ -472,7 +513,7 @@ void TurntableRenderer::Impl::recordShadowPass(VkCommandBuffer cmd, const glm::d
         vkCmdBindVertexBuffers(cmd, 0, d.masked ? 2 : 1, vbs, zeros);
         vkCmdBindIndexBuffer(cmd, gm.indices->handle(), 0, VK_INDEX_TYPE_UINT32);
         const auto& r = gm.ranges[d.range];
-        vkCmdDrawIndexed(cmd, r.indexCount, 1, r.firstIndex, 0, 0);
+        vkCmdDrawIndexed(cmd, r.indexCount, 1, gm.indexBase + r.firstIndex, std::int32_t(gm.vertexBase), 0);
     }
     vkCmdEndRendering(cmd);
     transition(cmd, shadowMap->image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
@@ -513,11 +554,7 @@ void TurntableRenderer::Impl::recordMainPass(VkCommandBuffer cmd, const RenderSe
     ri.pColorAttachments = &ca;
     ri.pDepthAttachment = &da;
     vkCmdBeginRendering(cmd, &ri);
-    // Negative height: GL-style projection, counter-clockwise front faces, row 0 at the top.
-    VkViewport vp{0, float(s.height), float(s.width), -float(s.height), 0.0f, 1.0f};
-    VkRect2D sc{{0, 0}, {s.width, s.height}};
-    vkCmdSetViewport(cmd, 0, 1, &vp);
-    vkCmdSetScissor(cmd, 0, 1, &sc);
+    setMainViewport(cmd, s);
     VkPipelineLayout layout = pipelines->pbrLayout;
     std::uint32_t zeroOffset = 0;
     VkDescriptorSet shared[3] = {frameSet, drawSet, lightsSet};
@@ -532,23 +569,81 @@ void TurntableRenderer::Impl::recordMainPass(VkCommandBuffer cmd, const RenderSe
         const Draw& d = draws[i];
         VkPipeline p = pipelines->color(d.blended, d.features);
         if (p != current) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, current = p);
-        const GpuMesh& gm = meshes.at(d.mesh);
-        const bool mirrored = glm::determinant(glm::dmat3(d.world)) < 0.0;
-        vkCmdSetCullMode(cmd, d.doubleSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
-        // A mirroring transform reverses the winding of every triangle.
-        vkCmdSetFrontFace(cmd, mirrored ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
-        std::uint32_t offset = static_cast<std::uint32_t>(i * drawStride);
-        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 1, 1, &drawSet, 1, &offset);
-        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 3, 1, &materialSets[d.material], 0,
-                                nullptr);
-        VkBuffer vbs[2] = {gm.positions->handle(), gm.attributes->handle()};
-        VkDeviceSize offs[2] = {0, 0};
-        vkCmdBindVertexBuffers(cmd, 0, 2, vbs, offs);
-        vkCmdBindIndexBuffer(cmd, gm.indices->handle(), 0, VK_INDEX_TYPE_UINT32);
-        const auto& r = gm.ranges[d.range];
-        vkCmdDrawIndexed(cmd, r.indexCount, 1, r.firstIndex, 0, 0);
+        recordDraw(cmd, i, true);
     }
     vkCmdEndRendering(cmd);
+}
+
+// One draw of the main pass (forward or visibility) with the PBR layout's sets 0-2 bound: its
+// faces, draw slot, material set and mesh; `attributes` false binds positions only.
+void TurntableRenderer::Impl::recordDraw(VkCommandBuffer cmd, std::size_t i, bool attributes) {
+    const Draw& d = draws[i];
+    VkPipelineLayout layout = pipelines->pbrLayout;
+    const GpuMesh& gm = meshes.at(d.mesh);
+    vkCmdSetCullMode(cmd, d.doubleSided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
+    // A mirroring transform reverses the winding of every triangle.
+    vkCmdSetFrontFace(cmd, mirrored(d) ? VK_FRONT_FACE_CLOCKWISE : VK_FRONT_FACE_COUNTER_CLOCKWISE);
+    std::uint32_t offset = static_cast<std::uint32_t>(i * drawStride);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 1, 1, &drawSet, 1, &offset);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 3, 1, &materialSets[d.material], 0, nullptr);
+    VkBuffer vbs[2] = {gm.positions->handle(), gm.attributes->handle()};
+    VkDeviceSize offs[2] = {0, 0};
+    vkCmdBindVertexBuffers(cmd, 0, attributes ? 2 : 1, vbs, offs);
+    vkCmdBindIndexBuffer(cmd, gm.indices->handle(), 0, VK_INDEX_TYPE_UINT32);
+    const auto& r = gm.ranges[d.range];
+    vkCmdDrawIndexed(cmd, r.indexCount, 1, gm.indexBase + r.firstIndex, std::int32_t(gm.vertexBase), 0);
+}
+
+// The visibility buffer's raster pass: per sample, the id of the triangle in front (0 where
+// none is); the depth test is the forward pass's, masked draws cut out as it cuts them.
+void TurntableRenderer::Impl::recordVisibilityPass(VkCommandBuffer cmd, const RenderSettings& s,
+                                                   const std::vector<std::size_t>& order) {
+    const Attachment& ids = visibility->ids();
+    transition(cmd, ids.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+               VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL);
+    transition(cmd, depth->image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+               VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
+    VkRenderingAttachmentInfo ca{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    ca.imageView = ids.view;
+    ca.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    ca.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    ca.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    ca.clearValue.color = {{0.0f, 0.0f, 0.0f, 0.0f}};
+    VkRenderingAttachmentInfo da{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    da.imageView = depth->view;
+    da.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    da.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    da.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    da.clearValue.depthStencil = {1.0f, 0};
+    VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    ri.renderArea = {{0, 0}, {s.width, s.height}};
+    ri.layerCount = 1;
+    ri.colorAttachmentCount = 1;
+    ri.pColorAttachments = &ca;
+    ri.pDepthAttachment = &da;
+    vkCmdBeginRendering(cmd, &ri);
+    setMainViewport(cmd, s);
+    std::uint32_t zeroOffset = 0;
+    VkDescriptorSet shared[3] = {frameSet, drawSet, lightsSet};
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines->pbrLayout, 0, 3, shared, 1, &zeroOffset);
+    VkPipeline current = VK_NULL_HANDLE;
+    for (std::size_t i : order) {
+        const Draw& d = draws[i];
+        VkPipeline p = pipelines->visibility(d.masked, d.features);
+        if (p != current) vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, current = p);
+        recordDraw(cmd, i, d.masked);
+    }
+    vkCmdEndRendering(cmd);
+    transition(cmd, ids.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+               VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+}
+
+void TurntableRenderer::Impl::setMainViewport(VkCommandBuffer cmd, const RenderSettings& s) {
+    // Negative height: GL-style projection, counter-clockwise front faces, row 0 at the top.
+    VkViewport vp{0, float(s.height), float(s.width), -float(s.height), 0.0f, 1.0f};
+    VkRect2D sc{{0, 0}, {s.width, s.height}};
+    vkCmdSetViewport(cmd, 0, 1, &vp);
+    vkCmdSetScissor(cmd, 0, 1, &sc);
 }
 
 RenderedFrame TurntableRenderer::Impl::render(std::uint32_t index, const RenderSettings& s, const EnvironmentPtr& env,
@@ -610,7 +705,10 @@ RenderedFrame TurntableRenderer::Impl::render(std::uint32_t index, const RenderS
         gl::DrawUniforms du{};
         du.model = glm::mat4(model);
         du.normalMatrix = glm::mat4(glm::mat3(glm::transpose(glm::inverse(glm::dmat3(model)))));
-        du.flags = glm::vec4(d.vertexColorMode, d.doubleSided ? 1.0f : 0.0f, 0.0f, 0.0f);
+        du.flags = glm::vec4(d.vertexColorMode, d.doubleSided ? 1.0f : 0.0f, mirrored(d) ? 1.0f : 0.0f, 0.0f);
+        const GpuMesh& gm = meshes.at(d.mesh);
+        du.ids = glm::ivec4(int(d.firstTriangle), int(gm.indexBase + gm.ranges[d.range].firstIndex), int(gm.vertexBase),
+                            d.material);
         std::memcpy(static_cast<std::uint8_t*>(drawUbo->mapped()) + i * drawStride, &du, sizeof(du));
         if (!d.blended) {
             order.push_back(i);
@@ -625,6 +723,13 @@ RenderedFrame TurntableRenderer::Impl::render(std::uint32_t index, const RenderS
     glm::vec4 clear = bgMode == BACKGROUND_TRANSPARENT ? glm::vec4(0.0f)
                       : bgMode == BACKGROUND_COLOR     ? glm::vec4(s.backgroundColor, 1.0f)
                                                        : glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    const bool useVisibility = mainPass == "visibility";
+    if (useVisibility && !visibilityBound) {
+        if (!visibility) visibility = std::make_unique<VisibilityPass>(device, *pipelines);
+        const GpuMesh& any = meshes.begin()->second;  // every drawn mesh shares these buffers
+        visibility->bind(*resolved, targetSamples, *drawUbo, *any.indices, *any.positions, *any.attributes);
+        visibilityBound = true;
+    }
     device->submitAndWait([&](VkCommandBuffer cmd) {
         timer->reset(cmd);
         timer->begin(cmd, "frame");
@@ -632,9 +737,17 @@ RenderedFrame TurntableRenderer::Impl::render(std::uint32_t index, const RenderS
             recordShadowPass(cmd, lightViewProj, objectSpin);
             shadowContents = std::make_pair(lightViewProj, objectSpin);
         }
-        recordMainPass(cmd, s, bgMode == BACKGROUND_ENVIRONMENT, clear, order);
-        transition(cmd, resolved->image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                   VK_IMAGE_LAYOUT_GENERAL);
+        if (useVisibility) {
+            recordVisibilityPass(cmd, s, order);
+            transition(cmd, resolved->image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                       VK_IMAGE_LAYOUT_GENERAL);
+            visibility->recordShading(cmd, frameSet, lightsSet, materialSets, materialRegions(viewProj, objectSpin, s),
+                                      std::uint32_t(draws.size()), drawStride);
+        } else {
+            recordMainPass(cmd, s, bgMode == BACKGROUND_ENVIRONMENT, clear, order);
+            transition(cmd, resolved->image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                       VK_IMAGE_LAYOUT_GENERAL);
+        }
         gl::DisplayPush dp{glm::ivec4(int(s.width), int(s.height), int(s.tonemap), 0),
                            glm::vec4(std::exp2(s.exposure), 0.0f, 0.0f, 0.0f)};
         display->bind(cmd, displaySet, &dp, sizeof(dp));
@@ -674,6 +787,25 @@ RenderedFrame TurntableRenderer::Impl::render(std::uint32_t index, const RenderS
     return out;
 }
 
+// The screen rectangle of each material's draws this frame: its shading dispatch covers only
+// those pixels.
+std::vector<VisibilityPass::MaterialRegion> TurntableRenderer::Impl::materialRegions(
+    const glm::dmat4& viewProj, const glm::dmat4& objectSpin, const RenderSettings& s) const {
+    std::vector<VisibilityPass::MaterialRegion> regions;
+    for (const Draw& d : draws) {
+        const GpuMesh& gm = meshes.at(d.mesh);
+        PixelRect r = projectedRect(viewProj * objectSpin * d.world, gm.lo, gm.hi, s.width, s.height);
+        auto it = std::find_if(regions.begin(), regions.end(), [&](auto& g) { return g.material == d.material; });
+        if (it == regions.end()) {
+            regions.push_back({d.material, d.features, r});
+        } else {
+            it->features |= d.features;
+            it->rect = unite(it->rect, r);
+        }
+    }
+    return regions;
+}
+
 // ---------------------------------------------------------------------------------------------
 
 TurntableRenderer::TurntableRenderer(std::shared_ptr<const gpu::Device> device, std::shared_ptr<gpu::TexturePool> pool)
@@ -699,5 +831,7 @@ std::vector<std::uint32_t> TurntableRenderer::pipelineLayoutSetCounts() const {
 std::uint32_t TurntableRenderer::effectiveMsaa(std::uint32_t requested) const {
     return impl_->supportedSamples(requested);
 }
+
+const std::string& TurntableRenderer::mainPass() const { return impl_->mainPass; }
 
 }  // namespace heliograph::render

@@ -60,6 +60,9 @@ struct RenderSettings {
     // Shadow casters from the coarsest refinement within a quarter shadow texel of the rendered
     // surface (shadow_casters.h); false: the rendered mesh itself.
     bool coarseShadowCasters = true;
+    // The main pass through a visibility buffer (visibility_pass.h) where the scene and device
+    // allow it; false: the forward pass always. Both give the same image to rounding.
+    bool visibilityBuffer = true;
 };
 
 struct RenderedFrame {
@@ -107,6 +110,8 @@ public:
     std::vector<std::uint32_t> pipelineLayoutSetCounts() const;
     // MSAA sample count actually used for `requested` on this device.
     std::uint32_t effectiveMsaa(std::uint32_t requested) const;
+    // How the last frame's main pass ran: "visibility", or "forward" and why (after renderFrame).
+    const std::string& mainPass() const;
 
     struct Impl;
 

@@ -6,6 +6,7 @@
 // encoding time of the frames, which overlaps the rendering (two writer tasks).
 //   render_bench [--frames 36] [--size 1024] [--msaa 4] [--level 3] [--out DIR] [--no-env]
 //                [--no-shadows] [--no-key-light] [--spin-camera] [--shadow-map N] [--full-shadow-casters]
+//                [--forward]
 #include <fmt/format.h>
 #include <sys/resource.h>
 
@@ -61,6 +62,8 @@ int main(int argc, char** argv) {
             s.spin = render::RenderSettings::Spin::Camera;
         else if (a == "--full-shadow-casters")
             s.coarseShadowCasters = false;
+        else if (a == "--forward")
+            s.visibilityBuffer = false;
         else if (a == "--shadow-map")
             s.shadowMapSize = std::stoul(next());
         else {
@@ -120,8 +123,9 @@ int main(int argc, char** argv) {
     std::cout << fmt::format(
         "{{\"frames\": {}, \"size\": {}, \"msaa\": {}, \"level\": {}, \"device_ms\": {:.0f}, \"bake_ms\": {:.0f}, "
         "\"setup_ms\": {:.0f}, \"frames_ms\": {:.0f}, \"png_ms\": {:.0f}, \"median_frame_gpu_ms\": {:.1f}, "
-        "\"total_wall_s\": {:.2f}, \"peak_rss_mb\": {:.0f}, \"loadavg_1m\": {:.2f}}}\n",
+        "\"total_wall_s\": {:.2f}, \"peak_rss_mb\": {:.0f}, \"loadavg_1m\": {:.2f}, \"main_pass\": \"{}\"}}\n",
         s.frames, s.width, renderer.effectiveMsaa(s.msaa), s.complexity, deviceMs, bakeMs, setupMs, framesMs,
-        encodeMs.load(), gpu[gpu.size() / 2], msSince(start) / 1000.0, ru.ru_maxrss / 1024.0, load[0]);
+        encodeMs.load(), gpu[gpu.size() / 2], msSince(start) / 1000.0, ru.ru_maxrss / 1024.0, load[0],
+        renderer.mainPass());
     return 0;
 }

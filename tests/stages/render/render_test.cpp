@@ -206,11 +206,14 @@ scene::Scene goldenScene() {
 // No environment wired: the old constant-ambient image, byte for byte. The golden value was
 // produced by this renderer on lavapipe (llvmpipe, LLVM 15.0.6, Mesa 22.3.6); if any change to
 // the IBL path (or anything else) alters the no-environment image, this fails. On another
-// device the rasteriser may differ by an LSB: the test then only checks determinism.
+// device the rasteriser may differ by an LSB: the test then only checks determinism. The hash
+// is the forward pass's; the visibility-buffer pass (the default where it can run) is held to
+// this forward image instead (visibility_test.cpp), to rounding.
 TEST_F(Render, NoEnvironmentImageMatchesTheGoldenHash) {
     RenderSettings s = smallSettings(64);
     s.keyLight = true;
     s.shadows = true;
+    s.visibilityBuffer = false;
     auto a = renderOne(goldenScene(), s, nullptr);
     auto b = renderOne(goldenScene(), s, nullptr);
     ASSERT_EQ(a.srgba8, b.srgba8) << "not deterministic run to run";

@@ -1,0 +1,11 @@
+// The visibility pass: each sample keeps which triangle covers it (id + 1; 0 is the background),
+// as an exact integer in a float (integer colour attachments have no MSAA on lavapipe).
+#version 460
+#extension GL_GOOGLE_include_directive : require
+#include "render_interface.h"
+
+layout(set = 1, binding = 0) uniform Draw { DrawUniforms draw; };
+
+layout(location = 0) out float outId;
+
+void main() { outId = float(draw.ids.x + gl_PrimitiveID + 1); }
