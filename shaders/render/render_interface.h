@@ -126,9 +126,10 @@ struct DisplayPush {
 #define VIS_MAX_TRIANGLES 16777215  // ids are exact integers in a float below 2^24
 
 struct VisShadePush {
-    ivec4 pass;  // x: material shaded (-1: the background pass), y: draws, z: samples per pixel,
-                 // w: drawStride in vec4s
-    ivec4 rect;  // x, y: first pixel, z, w: size of the region dispatched
+    ivec4 pass;   // x: material shaded (-1: none), y: draws, z: samples per pixel,
+                  // w: drawStride in vec4s
+    ivec4 rect;   // x, y: first pixel, z, w: size of the region dispatched
+    ivec4 flags;  // x: 1 = the first dispatch (writes the background share and every pixel)
 };
 
 struct ShadowPush {

@@ -5,10 +5,10 @@
 // pixel centre per covering triangle, then the average of the samples), without lavapipe
 // shading whole 4x4 blocks for triangles of a pixel or two.
 //
-// Passes, in order, over the resolved target: the background pass (push.pass.x = -1) writes
-// every pixel's background share; then one dispatch per material (pass.x = its index, over the
-// screen rectangle of its draws) adds the shares of the triangles drawn with it, so only that
-// material's set 3 is bound.
+// One dispatch per material (pass.x = its index, -1 for none), so only that material's set 3
+// is bound: the first covers the whole target and writes every pixel (the background's share
+// and its material's, flags.x = 1); each of the others covers the screen rectangle of its
+// material's draws and adds that material's share.
 //
 // The includer defines VIS_MULTISAMPLE (or not) and then includes this file.
 #include "render_interface.h"
@@ -69,11 +69,12 @@ vec3 barycentrics(vec4 c0, vec4 c1, vec4 c2, vec2 ndc) {
     return l / (l.x + l.y + l.z);
 }
 
-// Shades triangle `t` of draw d at pixel `pixel`'s centre, as pbr.vert + pbr.frag would.
-vec4 shadeTriangle(int d, int t, ivec2 pixel) {
+// Draw d's triangle with mesh-relative vertex indices `corners`, shaded at pixel `pixel`'s
+// centre as pbr.vert + pbr.frag would shade it.
+vec4 shadeTriangle(int d, ivec3 corners, ivec2 pixel) {
     ivec4 ids = drawIds(d);
     int v[3];
-    for (int k = 0; k < 3; ++k) v[k] = ids.z + int(indices[ids.y + 3 * t + k]);
+    for (int k = 0; k < 3; ++k) v[k] = ids.z + corners[k];
     mat4 model = drawModel(d);
     vec3 w[3];
     vec4 c[3];
@@ -134,19 +135,19 @@ void main() {
 #endif
     }
 
-    if (push.pass.x < 0) {
+    // The first dispatch also writes the background's share (and so every pixel); the others
+    // add to what is there.
+    vec4 sum = vec4(0.0);
+    if (push.flags.x != 0) {
         int background = 0;
         for (int s = 0; s < n; ++s) background += ids[s] == 0.0 ? 1 : 0;
-        vec4 c = vec4(0.0);
         int mode = int(frame.ibl.w);
         if (background > 0 && mode != BACKGROUND_TRANSPARENT) {
             vec2 size = vec2(imageSize(resolved));
             vec2 ndc = vec2((float(pixel.x) + 0.5) / size.x * 2.0 - 1.0, 1.0 - (float(pixel.y) + 0.5) / size.y * 2.0);
-            c = mode == BACKGROUND_ENVIRONMENT ? vec4(environmentBehind(ndc), 1.0) : frame.backgroundColor;
-            c *= float(background) / float(n);
+            vec4 c = mode == BACKGROUND_ENVIRONMENT ? vec4(environmentBehind(ndc), 1.0) : frame.backgroundColor;
+            sum = c * float(background);
         }
-        imageStore(resolved, pixel, c);
-        return;
     }
 
     // The pixel's distinct triangles of this material and the samples each covers.
@@ -186,7 +187,6 @@ void main() {
             }
         }
     }
-    vec4 sum = vec4(0.0);
     bool shaded = false;
     for (int k = 0; k < m; ++k) {
         if (group[k] != k || drawIds(draw[k]).w != push.pass.x) continue;
@@ -196,8 +196,9 @@ void main() {
             weight += count[j];
             if (count[j] > count[best]) best = j;
         }
-        sum += shadeTriangle(draw[k], tri[best] - drawIds(draw[k]).x, pixel) * float(weight);
+        sum += shadeTriangle(draw[k], corners[best], pixel) * float(weight);
         shaded = true;
     }
-    if (shaded) imageStore(resolved, pixel, imageLoad(resolved, pixel) + sum / float(n));
+    if (push.flags.x != 0) imageStore(resolved, pixel, sum / float(n));
+    else if (shaded) imageStore(resolved, pixel, imageLoad(resolved, pixel) + sum / float(n));
 }

@@ -121,20 +121,28 @@ void VisibilityPass::recordShading(VkCommandBuffer cmd, VkDescriptorSet frameSet
     VkPipelineLayout layout = pipelines_.visibilityShadeLayout;
     VkDescriptorSet sets[3] = {frameSet, set_, lightsSet};
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 3, sets, 0, nullptr);
-    auto dispatch = [&](int material, int features, const PixelRect& r) {
+    auto dispatch = [&](int material, int features, const PixelRect& r, bool first) {
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelines_.visibilityShade(features));
-        const int m = material < 0 ? int(materialSets.size()) - 1 : material;  // the background reads any set's env
+        const int m = material < 0 ? int(materialSets.size()) - 1 : material;  // any set has the env
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 3, 1, &materialSets[m], 0, nullptr);
         gpu_layout::VisShadePush push{
             glm::ivec4(material, int(drawCount), int(samples_), int(drawStride / sizeof(glm::vec4))),
-            glm::ivec4(r.x, r.y, r.width, r.height)};
+            glm::ivec4(r.x, r.y, r.width, r.height), glm::ivec4(first ? 1 : 0, 0, 0, 0)};
         vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
         vkCmdDispatch(cmd, (std::uint32_t(r.width) + 7) / 8, (std::uint32_t(r.height) + 7) / 8, 1);
         gpu::computeToComputeBarrier(cmd);  // the next dispatch adds to what this one wrote
     };
-    dispatch(-1, 0, PixelRect{0, 0, std::int32_t(width_), std::int32_t(height_)});
-    for (const MaterialRegion& region : regions)
-        if (!region.rect.empty()) dispatch(region.material, region.features, region.rect);
+    // The first material's dispatch covers the whole target (background included), one pass
+    // over the ids for the common single-material scene.
+    const PixelRect all{0, 0, std::int32_t(width_), std::int32_t(height_)};
+    std::size_t next = 0;
+    while (next < regions.size() && regions[next].rect.empty()) ++next;
+    if (next < regions.size())
+        dispatch(regions[next].material, regions[next].features, all, true);
+    else
+        dispatch(-1, 0, all, true);
+    for (std::size_t k = next + 1; k < regions.size(); ++k)
+        if (!regions[k].rect.empty()) dispatch(regions[k].material, regions[k].features, regions[k].rect, false);
 }
 
 }  // namespace heliograph::render
