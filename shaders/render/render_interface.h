@@ -132,6 +132,12 @@ struct VisShadePush {
     ivec4 flags;  // x: 1 = the first dispatch (writes the background share and every pixel)
 };
 
+// Pushed with each draw call of the main pass: x = the call's first triangle within its draw
+// (draws are split into runs of clusters that face the eye, backface_clusters.h).
+struct RunPush {
+    ivec4 run;
+};
+
 struct ShadowPush {
     mat4 lightModelViewProj;
 };

@@ -6,6 +6,8 @@
 
 layout(set = 1, binding = 0) uniform Draw { DrawUniforms draw; };
 
+layout(push_constant) uniform Run { RunPush push; };
+
 layout(location = 0) out float outId;
 
-void main() { outId = float(draw.ids.x + gl_PrimitiveID + 1); }
+void main() { outId = float(draw.ids.x + push.run.x + gl_PrimitiveID + 1); }

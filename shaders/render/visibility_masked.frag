@@ -16,6 +16,8 @@ layout(constant_id = 0) const int kFeatures = FEATURE_ALL;
 layout(location = 2) in vec2 vUv;
 layout(location = 4) in vec4 vColor;
 
+layout(push_constant) uniform Run { RunPush push; };
+
 layout(location = 0) out float outId;
 
 void main() {
@@ -24,5 +26,5 @@ void main() {
     s.color = vColor;
     s.vertexColorMode = draw.flags.x;
     if (cutOut(baseColor(s))) discard;
-    outId = float(draw.ids.x + gl_PrimitiveID + 1);
+    outId = float(draw.ids.x + push.run.x + gl_PrimitiveID + 1);
 }

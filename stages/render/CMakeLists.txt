@@ -9,7 +9,8 @@ add_library(heliograph_render STATIC
   attachments.cpp
   view_setup.cpp
   tonemap.cpp
-  visibility_pass.cpp)
+  visibility_pass.cpp
+  backface_clusters.cpp)
 target_include_directories(heliograph_render PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(heliograph_render
   PUBLIC heliograph_environment heliograph_gpu heliograph_scene heliograph_core glm::glm

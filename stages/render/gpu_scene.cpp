@@ -70,6 +70,8 @@ std::vector<GpuMesh> uploadMeshes(std::shared_ptr<const gpu::Device> device, std
         g.ranges = m.ranges;
         if (g.ranges.empty() && !m.indices.empty())
             g.ranges.push_back({0, static_cast<std::uint32_t>(m.indices.size()), -1});
+        for (const auto& r : g.ranges)
+            g.clusters.push_back(buildClusters(m.positions, std::span(m.indices).subspan(r.firstIndex, r.indexCount)));
         g.vertexCount = static_cast<std::uint32_t>(n);
         g.triangleCount = m.indices.size() / 3;
         g.hasColors = !m.colors.empty();

@@ -12,6 +12,7 @@
 #include "formats/scene.h"
 #include "pipeline/gpu/buffer.h"
 #include "pipeline/gpu/texture_pool.h"
+#include "stages/render/backface_clusters.h"
 
 namespace heliograph::render {
 
@@ -32,6 +33,7 @@ struct GpuMesh {
     std::shared_ptr<gpu::Buffer> indices;
     std::uint32_t vertexBase = 0, indexBase = 0;
     std::vector<scene::TriangleMesh::Range> ranges;
+    std::vector<std::vector<TriangleCluster>> clusters;  // per range (backface_clusters.h)
     std::uint32_t vertexCount = 0;
     std::uint64_t triangleCount = 0;
     bool hasColors = false;

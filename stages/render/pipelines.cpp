@@ -52,6 +52,10 @@ RenderPipelines::RenderPipelines(std::shared_ptr<const gpu::Device> device) : de
     VkPipelineLayoutCreateInfo pl{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
     pl.setLayoutCount = static_cast<std::uint32_t>(sets.size());
     pl.pSetLayouts = sets.data();
+    // The first triangle of each draw call within its Draw (back-face cluster runs).
+    VkPushConstantRange runPush{VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(gpu_layout::RunPush)};
+    pl.pushConstantRangeCount = 1;
+    pl.pPushConstantRanges = &runPush;
     VK_CHECK(vkCreatePipelineLayout(d, &pl, nullptr, &pbrLayout));
     setCounts_.push_back(pl.setLayoutCount);
 

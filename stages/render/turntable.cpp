@@ -105,6 +105,11 @@ struct TurntableRenderer::Impl {
     bool visibilityBound = false;                // its set matches the current targets and scene
     std::string forwardReason;                   // why the scene must shade forward ("" if it need not)
     std::string mainPass;                        // the last frame's: "visibility" or "forward (why)"
+    // The frame being recorded: eye and object spin for the back-face cluster test, which needs a
+    // perspective camera (an orthographic one keeps every cluster).
+    glm::dvec3 frameEye{0.0};
+    glm::dmat4 frameObjectSpin{1.0};
+    bool cullBackClusters = false;
     // What the shadow map holds: re-rendering it is skipped while light and object stay put
     // (camera and environment spins), which halves the geometry work per frame on lavapipe.
     std::optional<std::pair<glm::dmat4, glm::dmat4>> shadowContents;
@@ -591,7 +596,20 @@ void TurntableRenderer::Impl::recordDraw(VkCommandBuffer cmd, std::size_t i, boo
     vkCmdBindVertexBuffers(cmd, 0, attributes ? 2 : 1, vbs, offs);
     vkCmdBindIndexBuffer(cmd, gm.indices->handle(), 0, VK_INDEX_TYPE_UINT32);
     const auto& r = gm.ranges[d.range];
-    vkCmdDrawIndexed(cmd, r.indexCount, 1, gm.indexBase + r.firstIndex, std::int32_t(gm.vertexBase), 0);
+    const std::uint32_t triangles = r.indexCount / 3;
+    std::vector<TriangleRun> runs;
+    if (cullBackClusters && !d.doubleSided) {
+        const glm::dvec3 eye(glm::inverse(frameObjectSpin * d.world) * glm::dvec4(frameEye, 1.0));
+        runs = visibleRuns(gm.clusters[d.range], triangles, eye);
+    } else {
+        runs.push_back({0, triangles});
+    }
+    for (const TriangleRun& run : runs) {
+        gl::RunPush push{glm::ivec4(int(run.first), 0, 0, 0)};
+        vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(push), &push);
+        vkCmdDrawIndexed(cmd, 3 * run.count, 1, gm.indexBase + r.firstIndex + 3 * run.first,
+                         std::int32_t(gm.vertexBase), 0);
+    }
 }
 
 // The visibility buffer's raster pass: per sample, the id of the triangle in front (0 where
@@ -669,6 +687,10 @@ RenderedFrame TurntableRenderer::Impl::render(std::uint32_t index, const RenderS
     glm::dmat3 envToWorld = glm::dmat3(s.environmentRotation);
     if (s.spin == RenderSettings::Spin::Environment)
         envToWorld = glm::dmat3(spinAbout(up, glm::dvec3(0), degrees)) * envToWorld;
+
+    frameEye = view.eye;
+    frameObjectSpin = objectSpin;
+    cullBackClusters = view.proj[2][3] == -1.0 && view.proj[3][3] == 0.0;
 
     LightSetup lightSetup = buildLights(lights, s, keyLightDirection(base, up));
     const bool shadowPass = lightSetup.shadowedDirection.has_value() && !draws.empty();
