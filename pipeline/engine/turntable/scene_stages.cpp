@@ -51,7 +51,9 @@ json settingsJson(const render::RenderSettings& s) {
               s.environmentRotation[2][0], s.environmentRotation[2][1], s.environmentRotation[2][2]}},
             {"environment_tint", vec3(s.environmentTint)},
             {"shadow_map_size", s.shadowMapSize},
-            {"energy_compensation", s.energyCompensation}};
+            {"energy_compensation", s.energyCompensation},
+            {"coarse_shadow_casters", s.coarseShadowCasters},
+            {"visibility_buffer", s.visibilityBuffer}};
 }
 
 json needsJson(const render::RenderPlan& p) {
