@@ -2,10 +2,10 @@
 // block a triangle touches (16 fragment invocations for a triangle of a pixel or two, each with
 // the whole PBR shader); here the rasteriser only stores, per sample, which triangle covers it
 // (visibility.frag), and a compute pass (visibility_shade.glsl) shades each distinct triangle
-// of each pixel once with the same shading.glsl. On the issue-4 benchmark (590k triangles at
-// 1024^2, 4x MSAA) that is the difference between ~470 and ~300 ms a frame on lavapipe.
+// surface of each pixel once with the same shading.glsl. On the issue-4 benchmark (590k triangles at
+// 1024^2, 4x MSAA) that is 346 against 449 ms a frame on lavapipe (measured interleaved).
 //
-// When it runs (TurntableRenderer decides, visibilityPathReason says why not): no blended draws
+// When it runs (TurntableRenderer decides; mainPass() says which ran and why): no blended draws
 // (they need the shaded colour under them in the multisampled target), at most
 // VIS_MAX_TRIANGLES triangles, a device with gl_PrimitiveID in fragment shaders and the sample
 // count for R32_SFLOAT attachments; otherwise the forward pass renders the same image.
