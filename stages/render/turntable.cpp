@@ -191,7 +191,7 @@ struct TurntableRenderer::Impl {
                         const glm::vec4& clear, const std::vector<std::size_t>& order);
     void recordVisibilityPass(VkCommandBuffer cmd, const RenderSettings& settings, const std::vector<std::size_t>& order);
     void recordDraw(VkCommandBuffer cmd, std::size_t drawIndex, bool attributes);
-    void setMainViewport(VkCommandBuffer cmd, const RenderSettings& settings);
+    void beginMainRendering(VkCommandBuffer cmd, const RenderSettings& settings, const VkRenderingAttachmentInfo& color);
     std::vector<VisibilityPass::MaterialRegion> materialRegions(const glm::dmat4& viewProj, const glm::dmat4& objectSpin,
                                                                 const RenderSettings& settings) const;
     static bool mirrored(const Draw& d) { return glm::determinant(glm::dmat3(d.world)) < 0.0; }
@@ -546,24 +546,8 @@ void TurntableRenderer::Impl::recordMainPass(VkCommandBuffer cmd, const RenderSe
         ca.resolveImageView = resolved->view;
         ca.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
     }
-    VkRenderingAttachmentInfo da{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    da.imageView = depth->view;
-    da.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-    da.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    da.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-    da.clearValue.depthStencil = {1.0f, 0};
-    VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    ri.renderArea = {{0, 0}, {s.width, s.height}};
-    ri.layerCount = 1;
-    ri.colorAttachmentCount = 1;
-    ri.pColorAttachments = &ca;
-    ri.pDepthAttachment = &da;
-    vkCmdBeginRendering(cmd, &ri);
-    setMainViewport(cmd, s);
+    beginMainRendering(cmd, s, ca);
     VkPipelineLayout layout = pipelines->pbrLayout;
-    std::uint32_t zeroOffset = 0;
-    VkDescriptorSet shared[3] = {frameSet, drawSet, lightsSet};
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 3, shared, 1, &zeroOffset);
     if (drawBackground) {
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines->background);
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 3, 1, &materialSets.back(), 0, nullptr);
@@ -627,23 +611,7 @@ void TurntableRenderer::Impl::recordVisibilityPass(VkCommandBuffer cmd, const Re
     ca.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
     ca.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
     ca.clearValue.color = {{0.0f, 0.0f, 0.0f, 0.0f}};
-    VkRenderingAttachmentInfo da{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    da.imageView = depth->view;
-    da.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-    da.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    da.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-    da.clearValue.depthStencil = {1.0f, 0};
-    VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
-    ri.renderArea = {{0, 0}, {s.width, s.height}};
-    ri.layerCount = 1;
-    ri.colorAttachmentCount = 1;
-    ri.pColorAttachments = &ca;
-    ri.pDepthAttachment = &da;
-    vkCmdBeginRendering(cmd, &ri);
-    setMainViewport(cmd, s);
-    std::uint32_t zeroOffset = 0;
-    VkDescriptorSet shared[3] = {frameSet, drawSet, lightsSet};
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines->pbrLayout, 0, 3, shared, 1, &zeroOffset);
+    beginMainRendering(cmd, s, ca);
     VkPipeline current = VK_NULL_HANDLE;
     for (std::size_t i : order) {
         const Draw& d = draws[i];
@@ -656,12 +624,31 @@ void TurntableRenderer::Impl::recordVisibilityPass(VkCommandBuffer cmd, const Re
                VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
 }
 
-void TurntableRenderer::Impl::setMainViewport(VkCommandBuffer cmd, const RenderSettings& s) {
+// Rendering into `color` and the multisampled depth (cleared), the flipped viewport, and the
+// PBR layout's shared sets 0-2 bound: the start of both main passes.
+void TurntableRenderer::Impl::beginMainRendering(VkCommandBuffer cmd, const RenderSettings& s,
+                                                 const VkRenderingAttachmentInfo& color) {
+    VkRenderingAttachmentInfo da{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    da.imageView = depth->view;
+    da.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    da.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    da.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    da.clearValue.depthStencil = {1.0f, 0};
+    VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    ri.renderArea = {{0, 0}, {s.width, s.height}};
+    ri.layerCount = 1;
+    ri.colorAttachmentCount = 1;
+    ri.pColorAttachments = &color;
+    ri.pDepthAttachment = &da;
+    vkCmdBeginRendering(cmd, &ri);
     // Negative height: GL-style projection, counter-clockwise front faces, row 0 at the top.
     VkViewport vp{0, float(s.height), float(s.width), -float(s.height), 0.0f, 1.0f};
     VkRect2D sc{{0, 0}, {s.width, s.height}};
     vkCmdSetViewport(cmd, 0, 1, &vp);
     vkCmdSetScissor(cmd, 0, 1, &sc);
+    std::uint32_t zeroOffset = 0;
+    VkDescriptorSet shared[3] = {frameSet, drawSet, lightsSet};
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines->pbrLayout, 0, 3, shared, 1, &zeroOffset);
 }
 
 RenderedFrame TurntableRenderer::Impl::render(std::uint32_t index, const RenderSettings& s, const EnvironmentPtr& env,
