@@ -73,11 +73,7 @@ int main(int argc, char** argv) {
     }
     scene::Scene scene;
     scene.sourcePath = "torus.usda";
-    scene::Material gold;
-    gold.baseColorFactor = glm::vec4(1.0f, 0.766f, 0.336f, 1.0f);
-    gold.metallicFactor = 1.0f;
-    gold.roughnessFactor = 0.3f;
-    test::addObject(scene, test::torusCage(96, 48, 1.0f, 0.35f), gold);
+    test::addObject(scene, test::torusCage(96, 48, 1.0f, 0.35f), test::gold());
 
     auto t = Clock::now();
     auto device = gpu::Device::create({});

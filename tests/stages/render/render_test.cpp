@@ -192,17 +192,6 @@ TEST_F(Render, EveryPipelineLayoutUsesAtMostFourDescriptorSets) {
     EXPECT_EQ(counts.front(), 4u);  // the PBR layout: frame, draw, lights, material + shadow + IBL
 }
 
-scene::Scene goldenScene() {
-    scene::Scene s;
-    s.sourcePath = "golden.usda";
-    scene::Material plastic;
-    plastic.baseColorFactor = glm::vec4(0.2f, 0.4f, 0.8f, 1.0f);
-    plastic.roughnessFactor = 0.35f;
-    addObject(s, sphereMesh(0.6f, 32, 16), plastic, glm::translate(glm::dmat4(1.0), glm::dvec3(0, 0.6, 0)));
-    addObject(s, planeMesh(1.5f), lambertWhite());
-    return s;
-}
-
 // No environment wired: the old constant-ambient image, byte for byte. The golden value was
 // produced by this renderer on lavapipe (llvmpipe, LLVM 15.0.6, Mesa 22.3.6); if any change to
 // the IBL path (or anything else) alters the no-environment image, this fails. On another

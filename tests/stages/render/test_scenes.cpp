@@ -1,5 +1,7 @@
 #include "tests/stages/render/test_scenes.h"
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "stages/bake/cube_math.h"
 
 #include <cmath>
@@ -106,6 +108,25 @@ scene::Material lambertWhite() {
     m.roughnessFactor = 1.0f;
     m.ior = 1.0f;
     return m;
+}
+
+scene::Material gold() {
+    scene::Material m;
+    m.baseColorFactor = glm::vec4(1.0f, 0.766f, 0.336f, 1.0f);
+    m.metallicFactor = 1.0f;
+    m.roughnessFactor = 0.3f;
+    return m;
+}
+
+scene::Scene goldenScene() {
+    scene::Scene s;
+    s.sourcePath = "golden.usda";
+    scene::Material plastic;
+    plastic.baseColorFactor = glm::vec4(0.2f, 0.4f, 0.8f, 1.0f);
+    plastic.roughnessFactor = 0.35f;
+    addObject(s, sphereMesh(0.6f, 32, 16), plastic, glm::translate(glm::dmat4(1.0), glm::dvec3(0, 0.6, 0)));
+    addObject(s, planeMesh(1.5f), lambertWhite());
+    return s;
 }
 
 LatLong latLongFrom(std::uint32_t width, const std::function<glm::vec3(const glm::dvec3&)>& radiance) {

@@ -25,6 +25,9 @@ scene::Mesh torusCage(int around, int tube, float major, float minor);
 int addObject(scene::Scene& s, scene::Mesh mesh, scene::Material material, const glm::dmat4& world = glm::dmat4(1.0));
 
 scene::Material lambertWhite();  // base 1, metallic 0, roughness 1, ior 1 (F0 = 0)
+scene::Material gold();          // the seed's gold: base (1, 0.766, 0.336), metallic 1, roughness 0.3
+// The no-environment golden image's scene: a blue plastic sphere on a white plane.
+scene::Scene goldenScene();
 
 struct LatLong {
     std::uint32_t width = 0, height = 0;

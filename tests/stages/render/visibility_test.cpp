@@ -82,17 +82,10 @@ protected:
 };
 
 TEST_F(Visibility, ConstantAmbientSceneWithShadowsMatchesTheForwardPass) {
-    scene::Scene scene;
-    scene.sourcePath = "golden.usda";
-    scene::Material plastic;
-    plastic.baseColorFactor = glm::vec4(0.2f, 0.4f, 0.8f, 1.0f);
-    plastic.roughnessFactor = 0.35f;
-    addObject(scene, sphereMesh(0.6f, 32, 16), plastic, glm::translate(glm::dmat4(1.0), glm::dvec3(0, 0.6, 0)));
-    addObject(scene, planeMesh(1.5f), lambertWhite());
     RenderSettings s = smallSettings(128);
     s.keyLight = true;
     s.shadows = true;
-    expectSameImage(scene, s, nullptr, "ambient");
+    expectSameImage(goldenScene(), s, nullptr, "ambient");
 }
 
 TEST_F(Visibility, ImageBasedLightingAndEnvironmentBackgroundMatchTheForwardPass) {
@@ -101,11 +94,7 @@ TEST_F(Visibility, ImageBasedLightingAndEnvironmentBackgroundMatchTheForwardPass
     }));
     scene::Scene scene;
     scene.sourcePath = "gold.usda";
-    scene::Material gold;
-    gold.baseColorFactor = glm::vec4(1.0f, 0.766f, 0.336f, 1.0f);
-    gold.metallicFactor = 1.0f;
-    gold.roughnessFactor = 0.3f;
-    addObject(scene, torusCage(24, 12, 1.0f, 0.35f), gold);
+    addObject(scene, torusCage(24, 12, 1.0f, 0.35f), gold());
     RenderSettings s = smallSettings(128);
     s.background = RenderSettings::Background::Environment;
     s.complexity = 2;
