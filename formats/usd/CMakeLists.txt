@@ -2,7 +2,13 @@ add_library(heliograph_usd STATIC
   value.cpp
   material_binding.cpp
   lexer.cpp
+  layer.cpp
   parser.cpp
+  parser_values.cpp
+  parser_types.cpp
+  parser_integers.cpp
+  parser_checks.cpp
+  parser_header.cpp
   usdz.cpp
   asset_resolver.cpp
   stage.cpp
