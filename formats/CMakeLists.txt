@@ -1,4 +1,5 @@
-add_library(heliograph_scene STATIC scene.cpp)
+# The neutral scene model and its binary codec (the Import and Subdivide artifacts).
+add_library(heliograph_scene STATIC scene.cpp scene_codec.cpp)
 target_include_directories(heliograph_scene PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(heliograph_scene PUBLIC glm::glm)
 

@@ -3,7 +3,7 @@
 // one reason per line. Imports a scene only when its summary is not in the cache (in memory;
 // plan writes nothing).
 #include "pipeline/cli/commands.h"
-#include "pipeline/engine/turntable/turntable_run.h"
+#include "pipeline/turntable/turntable_run.h"
 
 #include <iostream>
 

@@ -2,7 +2,7 @@
 // turntable and published into OUT/<scene>/, incrementally: only what changed runs again.
 // heliograph plan [DIR]: the same decisions without doing the work (cmd_plan.cpp).
 #include "pipeline/cli/commands.h"
-#include "pipeline/engine/turntable/turntable_run.h"
+#include "pipeline/turntable/turntable_run.h"
 
 #include <iostream>
 #include <optional>

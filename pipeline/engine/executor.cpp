@@ -63,9 +63,12 @@ NodeRecord Executor::record(NodeId id) const {
 
 std::string Executor::describe(NodeId id) const {
     const Node& n = graph_.node(id);
-    std::string who = n.labels.environment;
-    if (n.labels.scenes.size() == 1) who = who.empty() ? n.labels.scenes[0] : who + " / " + n.labels.scenes[0];
-    else if (who.empty() && n.labels.scenes.size() > 1) who = fmt::format("{} scenes", n.labels.scenes.size());
+    std::string who;
+    for (const auto& [group, names] : n.labels) {
+        if (names.empty()) continue;
+        if (!who.empty()) who += " / ";
+        who += names.size() == 1 ? names[0] : fmt::format("{} {}s", names.size(), group);
+    }
     return who.empty() ? n.stage->name() : n.stage->name() + " " + who;
 }
 
@@ -379,9 +382,10 @@ void Executor::predict(const std::vector<NodeId>& sinks) {
 json Executor::report() const {
     json out = json::array();
     auto labels = [](json& j, const NodeLabels& l) {
-        if (l.scenes.size() == 1) j["scene"] = l.scenes[0];
-        else if (l.scenes.size() > 1) j["scenes"] = l.scenes;
-        if (!l.environment.empty()) j["environment"] = l.environment;
+        for (const auto& [group, names] : l) {
+            if (names.size() == 1) j[group] = names[0];
+            else if (names.size() > 1) j[group + "s"] = names;
+        }
     };
     std::lock_guard lock(mutex_);
     for (NodeId id = 0; id < graph_.size(); ++id) {
@@ -401,14 +405,6 @@ json Executor::report() const {
         j["key"] = n.key;
         if (!r.error.empty()) j["error"] = r.error;
         if (!r.warnings.empty()) j["warnings"] = r.warnings;
-        out.push_back(std::move(j));
-    }
-    for (const auto& l : graph_.leftOut()) {
-        json j = {{"stage", l.stage}};
-        labels(j, l.labels);
-        j["status"] = "left-out";
-        j["reason"] = l.reason;
-        j["seconds"] = 0.0;
         out.push_back(std::move(j));
     }
     return out;

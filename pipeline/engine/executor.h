@@ -62,8 +62,8 @@ public:
     void predict(const std::vector<NodeId>& sinks);
 
     NodeRecord record(NodeId id) const;
-    // Every stage instance (graph nodes and left-out ones) as report objects:
-    // {stage, scene | scenes, environment, status, reason, seconds, key[, error]}.
+    // Every graph node as a report object: {stage, <label group> | <group>s, status, reason,
+    // seconds, key[, error][, warnings]}.
     nlohmann::json report() const;
 
     // Runs fn(i) for i in [0, n) on `jobs` threads.

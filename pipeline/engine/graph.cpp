@@ -9,9 +9,11 @@ namespace {
 constexpr const char* kKeySchema = "heliograph stage key 1";
 
 void mergeLabels(NodeLabels& into, const NodeLabels& from) {
-    for (const auto& s : from.scenes)
-        if (std::find(into.scenes.begin(), into.scenes.end(), s) == into.scenes.end()) into.scenes.push_back(s);
-    if (into.environment.empty()) into.environment = from.environment;
+    for (const auto& [group, names] : from) {
+        auto& mine = into[group];
+        for (const auto& n : names)
+            if (std::find(mine.begin(), mine.end(), n) == mine.end()) mine.push_back(n);
+    }
 }
 }  // namespace
 
@@ -63,10 +65,6 @@ NodeId Graph::add(std::shared_ptr<const Stage> stage, std::vector<std::optional<
     nodes_.push_back(Node{std::move(stage), std::move(inputs), key, std::move(text), labels, {}});
     byKey_[key] = id;
     return id;
-}
-
-void Graph::leaveOut(std::string stage, NodeLabels labels, std::string reason) {
-    leftOut_.push_back(LeftOut{std::move(stage), std::move(labels), std::move(reason)});
 }
 
 std::optional<NodeId> Graph::find(const std::string& key) const {

@@ -1,7 +1,8 @@
 // The stage graph: nodes are stage instances, edges are pins. Adding a node computes its key
 // from its stage's description and its inputs' keys, so keys are known before anything runs; a
 // node whose key is already in the graph is the same node (one environment used by many scenes
-// is baked once per run). The planner also records stage instances it left out, with a reason.
+// is baked once per run). The graph knows no workflow: what a planner left out, and why, is the
+// planner's to report.
 #pragma once
 
 #include "pipeline/engine/stage.h"
@@ -17,11 +18,10 @@ namespace heliograph::engine {
 
 using NodeId = std::size_t;
 
-// Who a node works for, for reports: scene file stems and an environment's source name.
-struct NodeLabels {
-    std::vector<std::string> scenes;
-    std::string environment;
-};
+// Who a node works for, for reports and progress: named groups of names, the group a singular
+// noun ({"scene": {"a", "b"}} reads "scenes": [...] in a report). The engine gives them no
+// meaning; a node added twice (same key) merges the labels of both.
+using NodeLabels = std::map<std::string, std::vector<std::string>>;
 
 struct Node {
     std::shared_ptr<const Stage> stage;
@@ -32,30 +32,21 @@ struct Node {
     std::vector<NodeId> consumers;
 };
 
-struct LeftOut {
-    std::string stage;
-    NodeLabels labels;
-    std::string reason;
-};
-
 class Graph {
 public:
     // Throws std::logic_error when the inputs do not match the stage's pins (count, types,
     // a required pin left unwired).
     NodeId add(std::shared_ptr<const Stage> stage, std::vector<std::optional<NodeId>> inputs,
                const NodeLabels& labels = {});
-    void leaveOut(std::string stage, NodeLabels labels, std::string reason);
 
     std::size_t size() const { return nodes_.size(); }
     const Node& node(NodeId id) const { return nodes_.at(id); }
     const std::vector<Node>& nodes() const { return nodes_; }
-    const std::vector<LeftOut>& leftOut() const { return leftOut_; }
     std::optional<NodeId> find(const std::string& key) const;
 
 private:
     std::vector<Node> nodes_;
     std::map<std::string, NodeId> byKey_;
-    std::vector<LeftOut> leftOut_;
 };
 
 // The key of a stage with the given input keys ("-" for an unwired pin).

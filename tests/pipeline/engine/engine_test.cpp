@@ -103,8 +103,8 @@ TEST_F(Fixture, KeysDependOnParametersInputsAndStageVersion) {
 TEST_F(Fixture, SharedNodesRunOnceAndPersistentOnesAreCachedAcrossRuns) {
     for (int run = 0; run < 2; ++run) {
         Graph g;
-        auto a = g.add(std::make_shared<NumberStage>(20), {}, {{"s1"}, ""});
-        auto a2 = g.add(std::make_shared<NumberStage>(20), {}, {{"s2"}, ""});
+        auto a = g.add(std::make_shared<NumberStage>(20), {}, {{"scene", {"s1"}}});
+        auto a2 = g.add(std::make_shared<NumberStage>(20), {}, {{"scene", {"s2"}}});
         auto s1 = g.add(std::make_shared<SumStage>(), {a, std::nullopt});
         auto s2 = g.add(std::make_shared<SumStage>(), {a2, a2});
         Executor ex(g, cache, gpu, {4});
@@ -154,8 +154,8 @@ TEST_F(Fixture, DamagedManifestCountsAsCorrupt) {
 TEST_F(Fixture, UpToDateSinksRunNothingUpstream) {
     auto done = std::make_shared<std::set<std::string>>();
     Graph g;
-    auto a = g.add(std::make_shared<NumberStage>(5), {}, {{"s"}, ""});
-    auto sink = g.add(std::make_shared<SinkStage>(done), {a}, {{"s"}, ""});
+    auto a = g.add(std::make_shared<NumberStage>(5), {}, {{"scene", {"s"}}});
+    auto sink = g.add(std::make_shared<SinkStage>(done), {a}, {{"scene", {"s"}}});
     {
         Executor ex(g, cache, gpu, {1});
         ex.runSinks({sink});
@@ -184,10 +184,10 @@ TEST_F(Fixture, UpToDateSinksRunNothingUpstream) {
 
 TEST_F(Fixture, OneFailureFailsItsConsumersOnly) {
     Graph g;
-    auto bad = g.add(std::make_shared<NumberStage>(1, true), {}, {{"broken"}, ""});
-    auto good = g.add(std::make_shared<NumberStage>(2), {}, {{"fine"}, ""});
-    auto s1 = g.add(std::make_shared<SumStage>(), {bad, std::nullopt}, {{"broken"}, ""});
-    auto s2 = g.add(std::make_shared<SumStage>(), {good, std::nullopt}, {{"fine"}, ""});
+    auto bad = g.add(std::make_shared<NumberStage>(1, true), {}, {{"scene", {"broken"}}});
+    auto good = g.add(std::make_shared<NumberStage>(2), {}, {{"scene", {"fine"}}});
+    auto s1 = g.add(std::make_shared<SumStage>(), {bad, std::nullopt}, {{"scene", {"broken"}}});
+    auto s2 = g.add(std::make_shared<SumStage>(), {good, std::nullopt}, {{"scene", {"fine"}}});
     Executor ex(g, cache, gpu, {2});
     ex.runSinks({s1, s2});
     EXPECT_EQ(ex.record(bad).status, Status::Failed);

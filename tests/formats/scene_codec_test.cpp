@@ -1,11 +1,11 @@
 // The Import/Subdivide artifact format: every field round-trips; damage throws, never reads out
 // of range.
-#include "pipeline/engine/turntable/scene_codec.h"
+#include "formats/scene_codec.h"
 #include "stages/import/import_scene.h"
 
 #include <gtest/gtest.h>
 
-namespace heliograph::turntable {
+namespace heliograph::scene {
 namespace {
 
 scene::Scene sample() {
@@ -74,4 +74,4 @@ TEST(SceneCodec, RoundTripsAnImportedUsdScene) {
 }
 
 }  // namespace
-}  // namespace heliograph::turntable
+}  // namespace heliograph::scene

@@ -10,10 +10,13 @@
 #include <span>
 #include <vector>
 
-namespace heliograph::turntable {
+namespace heliograph::scene {
 
-std::vector<std::uint8_t> encodeScene(const scene::Scene& scene);
+// The layout's version: part of the magic, and of every key whose artifact holds a scene.
+inline constexpr int kSceneCodecVersion = 2;
+
+std::vector<std::uint8_t> encodeScene(const Scene& scene);
 // Throws std::runtime_error for truncated, oversized or foreign data.
-scene::Scene decodeScene(std::span<const std::uint8_t> bytes);
+Scene decodeScene(std::span<const std::uint8_t> bytes);
 
-}  // namespace heliograph::turntable
+}  // namespace heliograph::scene

@@ -1,4 +1,4 @@
-#include "pipeline/engine/turntable/discovery.h"
+#include "pipeline/turntable/discovery.h"
 
 #include "pipeline/core/error.h"
 

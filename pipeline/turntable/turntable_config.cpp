@@ -1,4 +1,4 @@
-#include "pipeline/engine/turntable/turntable_config.h"
+#include "pipeline/turntable/turntable_config.h"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>

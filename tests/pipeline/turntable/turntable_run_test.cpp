@@ -1,8 +1,8 @@
 // The incremental behaviour of `heliograph run`, in-process on small generated scenes (32x32,
 // 2 frames, 16^2 cubes, a 32^2 LUT): what reruns after each kind of change, and nothing more.
 #include "pipeline/core/atomic_file.h"
-#include "pipeline/engine/turntable/discovery.h"
-#include "pipeline/engine/turntable/turntable_run.h"
+#include "pipeline/turntable/discovery.h"
+#include "pipeline/turntable/turntable_run.h"
 #include "tests/support/test_paths.h"
 
 #include <gtest/gtest.h>

@@ -1,16 +1,18 @@
-#include "pipeline/engine/turntable/turntable_run.h"
+#include "pipeline/turntable/turntable_run.h"
 
 #include "pipeline/core/error.h"
 #include "pipeline/engine/executor.h"
-#include "pipeline/engine/turntable/discovery.h"
-#include "pipeline/engine/turntable/scene_stages.h"
-#include "pipeline/engine/turntable/turntable_config.h"
+#include "pipeline/turntable/discovery.h"
+#include "pipeline/turntable/turntable_config.h"
 #include "stages/bake/lut_cache.h"
 #include "stages/bake/sky_params.h"
 #include "stages/environment/environment_stages.h"
+#include "stages/import/import_stage.h"
 #include "stages/publish/publish_stage.h"
 #include "stages/publish/run_report.h"
+#include "stages/render/render_scene_stage.h"
 #include "stages/subdivide/refine.h"
+#include "stages/subdivide/subdivide_stage.h"
 
 #include <fmt/format.h>
 
@@ -25,6 +27,13 @@ using engine::NodeId;
 using nlohmann::json;
 
 namespace {
+
+// A stage instance the planner left out, with the reason (reported beside the graph's nodes).
+struct LeftOut {
+    std::string stage;
+    engine::NodeLabels labels;
+    std::string reason;
+};
 
 struct SceneWork {
     DiscoveredScene found;
@@ -141,7 +150,7 @@ TurntableResult runTurntables(const TurntableOptions& o) {
         for (const auto& [rel, abs] : s.layers) layers.emplace_back(rel, index.hash(abs));
         for (const auto& m : s.missing) layers.emplace_back(m, "missing");
         w.sceneHash = index.hash(s.path);
-        w.import = graph.add(std::make_shared<ImportStage>(s.path, layers), {}, {{s.stem}, ""});
+        w.import = graph.add(std::make_shared<import::ImportStage>(s.path, layers), {}, {{"scene", {s.stem}}});
         work.push_back(std::move(w));
     }
     engine::Executor ex(graph, cache, gpu, eo);
@@ -178,11 +187,16 @@ TurntableResult runTurntables(const TurntableOptions& o) {
 
     // Phase 2b: the rest of each scene's graph.
     std::vector<NodeId> sinks;
+    std::vector<LeftOut> leftOut;
+    auto leaveOut = [&](std::string stage, engine::NodeLabels labels, std::string reason) {
+        leftOut.push_back({std::move(stage), std::move(labels), std::move(reason)});
+    };
     for (auto& w : work) {
         if (w.facts.is_null() || !w.planError.empty()) continue;
         const std::string& stem = w.found.stem;
         const json& needs = w.facts["needs"];
-        const engine::NodeLabels mine{{stem}, ""};
+        const engine::NodeLabels mine{{"scene", {stem}}};
+        const engine::NodeLabels mineLit{{"scene", {stem}}, {"environment", {w.envName}}};
         const bool hasEnv = w.env.kind != EnvironmentSpec::Kind::None;
         if (hasEnv) {
             bake::BakeSettings bs = config.bake;
@@ -191,7 +205,7 @@ TurntableResult runTurntables(const TurntableOptions& o) {
                 // No consumer reads it; the Baker has no switch to skip the pass, so it runs at 1x1.
                 bs.irradianceSize = 1;
                 bs.irradianceSourceSize = 8;
-                graph.leaveOut("IrradiancePass", {{stem}, w.envName},
+                leaveOut("IrradiancePass", mineLit,
                                "every material is fully metallic (in every scene lit by " + w.envName +
                                    "): the irradiance cube is reduced to 1x1 and never read");
             }
@@ -200,12 +214,12 @@ TurntableResult runTurntables(const TurntableOptions& o) {
                 bakeStage = std::make_shared<environment::LoadEnvironmentStage>(w.env.file, w.envSourceHash, bs);
             else
                 bakeStage = std::make_shared<environment::SkyLightStage>(bake::parseSkyParams(w.env.sky), bs);
-            w.bake = graph.add(bakeStage, {}, {{stem}, w.envName});
+            w.bake = graph.add(bakeStage, {}, mineLit);
             w.lut = graph.add(std::make_shared<environment::BrdfLutStage>(config.bake), {}, mine);
             w.probe = graph.add(std::make_shared<environment::LightProbeStage>(w.env.intensity), {w.bake, w.lut},
-                                {{stem}, w.envName});
+                                mineLit);
         } else {
-            graph.leaveOut("Bake", mine,
+            leaveOut("Bake", mine,
                            "constant ambient (" + w.env.origin + "): no LoadEnvironment, SkyLight, BrdfLut or "
                            "LightProbe");
         }
@@ -214,13 +228,13 @@ TurntableResult runTurntables(const TurntableOptions& o) {
         const bool normalMaps = needs.value("normal_maps", false);
         NodeId scenePin = w.import;
         if (!w.facts["subdivide"].empty()) {
-            scenePin = graph.add(std::make_shared<SubdivideStage>(level, normalMaps), {w.import}, mine);
+            scenePin = graph.add(std::make_shared<subdivide::SubdivideStage>(level, normalMaps), {w.import}, mine);
         } else {
-            graph.leaveOut("Subdivide", mine, "no mesh subdivides (every mesh has scheme none): OpenSubdiv is not run");
+            leaveOut("Subdivide", mine, "no mesh subdivides (every mesh has scheme none): OpenSubdiv is not run");
         }
-        if (!normalMaps) graph.leaveOut("Tangents", mine, "no material has a normal map: no tangents are computed");
+        if (!normalMaps) leaveOut("Tangents", mine, "no material has a normal map: no tangents are computed");
         if (!needs.value("textures", false))
-            graph.leaveOut("DecodeTextures", mine, "no material references a texture: nothing is decoded");
+            leaveOut("DecodeTextures", mine, "no material references a texture: nothing is decoded");
 
         render::RenderSettings rs = config.render;
         rs.width = config.width;
@@ -232,7 +246,7 @@ TurntableResult runTurntables(const TurntableOptions& o) {
         const bool shadow = needs.value("shadow_pass", false) || rs.keyLight;
         rs.shadows = shadow;
         if (!shadow)
-            graph.leaveOut("ShadowPass", mine,
+            leaveOut("ShadowPass", mine,
                            sceneLights ? "no distant light to cast a shadow map"
                                        : "no direct light (the scene has none and the key light is off: it is lit by " +
                                              w.envName + ")");
@@ -248,7 +262,7 @@ TurntableResult runTurntables(const TurntableOptions& o) {
             std::error_code ec;
             textures.emplace_back(p, fs::is_regular_file(p, ec) ? index.hash(p) : "missing");
         }
-        NodeId renderNode = graph.add(std::make_shared<RenderSceneStage>(rs, textures, config.sheet),
+        NodeId renderNode = graph.add(std::make_shared<render::RenderSceneStage>(rs, textures, config.sheet),
                                       {scenePin, w.probe}, mine);
 
         publish::PublishParams pp;
@@ -276,6 +290,15 @@ TurntableResult runTurntables(const TurntableOptions& o) {
 
     // The report.
     json stages = ex.report();
+    for (const auto& l : leftOut) {
+        json j = {{"stage", l.stage}};
+        for (const auto& [group, names] : l.labels)
+            if (!names.empty() && !names[0].empty()) j[group] = names[0];
+        j["status"] = "left-out";
+        j["reason"] = l.reason;
+        j["seconds"] = 0.0;
+        stages.push_back(std::move(j));
+    }
     json scenes = json::array();
     int ok = 0, failed = 0;
     bool allInput = true;

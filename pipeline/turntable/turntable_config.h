@@ -13,7 +13,7 @@
 //   }
 #pragma once
 
-#include "pipeline/engine/turntable/scene_stages.h"
+#include "stages/render/render_scene_stage.h"
 #include "stages/bake/bake_settings.h"
 #include "stages/render/turntable.h"
 
@@ -43,7 +43,7 @@ struct TurntableConfig {
     EnvironmentSpec environment;  // the directory default
     bake::BakeSettings bake;
     render::RenderSettings render;
-    ContactSheetLayout sheet;
+    render::ContactSheetLayout sheet;
 };
 
 // Reads dir/heliograph.json when present (InputError naming the file and key when malformed).

@@ -1,14 +1,14 @@
-#include "pipeline/engine/turntable/scene_codec.h"
+#include "formats/scene_codec.h"
 
 #include <cstring>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
 
-namespace heliograph::turntable {
+namespace heliograph::scene {
 namespace {
 
-constexpr char kMagic[8] = {'H', 'G', 'S', 'C', 'E', 'N', 'E', '2'};
+constexpr char kMagic[8] = {'H', 'G', 'S', 'C', 'E', 'N', 'E', char('0' + kSceneCodecVersion)};
 
 class Out {
 public:
@@ -331,4 +331,4 @@ scene::Scene decodeScene(std::span<const std::uint8_t> bytes) {
     return s;
 }
 
-}  // namespace heliograph::turntable
+}  // namespace heliograph::scene

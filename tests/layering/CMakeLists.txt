@@ -1,0 +1,6 @@
+# The include rule between layers (seconds; no build product needed).
+add_test(NAME layering.includes_point_down
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.sh ${CMAKE_SOURCE_DIR})
+add_test(NAME layering.check_can_fail
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_layers_selftest.sh ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.sh)
+set_tests_properties(layering.includes_point_down layering.check_can_fail PROPERTIES LABELS unit)
