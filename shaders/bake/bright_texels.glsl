@@ -1,20 +1,37 @@
 // The exact GGX sum of the bright texels taken out of the sampled environment
 // (light_extraction.h), shared by the sampled prefilter (convolve.comp) and by its interpolation
 // to full size (interpolate_prefilter.comp). The including shader declares `lights[]`: pairs of
-// (direction, solid angle), (rgb, 0), and `lightCones[]`: per run of 64, (axis, half-angle).
+// (centroid direction, effective solid angle), (rgb, sin^2 of the cone holding its footprint),
+// `lightCells[]`: per bright texel 64 cells of its footprint, (direction, solid angle), (rgb, 0)
+// (bright_moments.comp), and `lightCones[]`: per run of 64, (axis, half-angle).
 #ifndef HELIOGRAPH_BRIGHT_TEXELS_GLSL
 #define HELIOGRAPH_BRIGHT_TEXELS_GLSL
 
-// sum_j L_j D(n.h_j) (n.l_j) Omega_j for v = n, so (n.h)^2 = (1 + n.l) / 2; D with its 1/pi.
+// The GGX kernel D(h) max(0, n.l) for v = n, so (n.h)^2 = (1 + n.l) / 2; D with its 1/pi.
+float ggxKernel(float c, float a2) {
+    if (c <= 0.0) return 0.0;
+    float t = 0.5 * (1.0 + c) * (a2 - 1.0) + 1.0;
+    return a2 / (PI * t * t) * c;
+}
+
+// sum_j L_j D(n.h_j) max(0, n.l_j) Omega_j. A bright texel whose cone (bright_moments.comp)
+// reaches across n's horizon is summed over its cells instead: it counts with its part above
+// the horizon, not wholly or not at all.
 vec3 brightTexelSum(vec3 n, float alpha, uint first, uint end) {
     float a2 = alpha * alpha;
     vec3 direct = vec3(0.0);
     for (uint j = first; j < end; ++j) {
         vec4 dw = lights[2u * j];
+        vec4 rgbs = lights[2u * j + 1u];
         float c = dot(n, dw.xyz);
-        if (c <= 0.0) continue;
-        float t = 0.5 * (1.0 + c) * (a2 - 1.0) + 1.0;
-        direct += lights[2u * j + 1u].rgb * (a2 / (PI * t * t) * c * dw.w);
+        if (c * c >= rgbs.w) {
+            if (c > 0.0) direct += rgbs.rgb * (ggxKernel(c, a2) * dw.w);
+            continue;
+        }
+        for (uint k = 0u; k < 64u; ++k) {
+            vec4 cd = lightCells[2u * (64u * j + k)];
+            direct += lightCells[2u * (64u * j + k) + 1u].rgb * (ggxKernel(dot(n, cd.xyz), a2) * cd.w);
+        }
     }
     return direct;
 }

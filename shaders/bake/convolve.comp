@@ -17,8 +17,9 @@ layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 layout(binding = 0) uniform samplerCube env;
 layout(binding = 1, rgba32f) uniform writeonly image2DArray dst;
 layout(std430, binding = 2) readonly buffer Samples { vec4 samples[]; };  // (dir.xyz, lod), (w, 0, 0, 0)
-layout(std430, binding = 3) readonly buffer Lights { vec4 lights[]; };  // (dir, solid angle), (rgb, 0)
+layout(std430, binding = 3) readonly buffer Lights { vec4 lights[]; };  // bright_texels.glsl
 layout(std430, binding = 4) readonly buffer LightCones { vec4 lightCones[]; };  // per 64 lights: (axis, half-angle)
+layout(std430, binding = 5) readonly buffer LightCells { vec4 lightCells[]; };  // bright_texels.glsl
 layout(push_constant) uniform Push { ConvolvePush p; };
 #include "bright_texels.glsl"
 

@@ -16,7 +16,10 @@ layout(binding = 0) uniform sampler2DArray src;  // one mip of the environment, 
 layout(binding = 1, rgba32f) uniform writeonly image2DArray dst;
 layout(std430, binding = 2) readonly buffer Texels { vec4 texels[]; };  // (direction, solid angle)
 layout(std430, binding = 3) readonly buffer Tiles { vec4 tileCones[]; };  // per 64 texels: (axis, half-angle)
-layout(std430, binding = 4) readonly buffer Lights { vec4 lights[]; };  // (dir, solid angle), (rgb, 0)
+// (centroid, effective solid angle), (rgb, sin^2 of its cone), and per light 64 cells of its
+// footprint (direction, solid angle), (rgb, 0): bright_moments.comp
+layout(std430, binding = 4) readonly buffer Lights { vec4 lights[]; };
+layout(std430, binding = 5) readonly buffer LightCells { vec4 lightCells[]; };
 layout(push_constant) uniform Push { ConvolveExactPush p; };
 
 // The kernel K(n, l) Omega without constants (the normalisation removes them).
@@ -71,11 +74,21 @@ void main() {
         }
         barrier();
     }
-    // Bright texels taken out of the source come back at their own (finer) positions. Their solid
-    // angle is already in wsum: the residual still covers the whole sphere, with zeros there.
+    // Bright texels taken out of the source come back at their own (finer) positions; one whose
+    // footprint straddles n's horizon comes back cell by cell, with its part above it. Their
+    // solid angle is already in wsum: the residual still covers the whole sphere, with zeros.
     for (uint j = 0u; j < p.lightCount; ++j) {
         vec4 dw = lights[2u * j];
-        sum += kernel(n, dw.xyz, dw.w) * lights[2u * j + 1u].rgb;
+        vec4 rgbs = lights[2u * j + 1u];
+        float c = dot(n, dw.xyz);
+        if (c * c >= rgbs.w) {
+            sum += kernel(n, dw.xyz, dw.w) * rgbs.rgb;
+            continue;
+        }
+        for (uint k = 0u; k < 64u; ++k) {
+            vec4 cd = lightCells[2u * (64u * j + k)];
+            sum += kernel(n, cd.xyz, cd.w) * lightCells[2u * (64u * j + k) + 1u].rgb;
+        }
     }
     if (inside) imageStore(dst, ivec3(id), vec4(sum / max(wsum, 1e-30), 1.0));
 }

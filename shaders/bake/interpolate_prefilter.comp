@@ -14,8 +14,9 @@
 layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
 layout(binding = 0) uniform samplerCube coarse;
 layout(binding = 1, rgba32f) uniform writeonly image2DArray dst;
-layout(std430, binding = 2) readonly buffer Lights { vec4 lights[]; };  // (dir, solid angle), (rgb, 0)
+layout(std430, binding = 2) readonly buffer Lights { vec4 lights[]; };  // bright_texels.glsl
 layout(std430, binding = 3) readonly buffer LightCones { vec4 lightCones[]; };  // per 64 lights: (axis, half-angle)
+layout(std430, binding = 4) readonly buffer LightCells { vec4 lightCells[]; };  // bright_texels.glsl
 layout(push_constant) uniform Push { InterpolatePrefilterPush p; };
 #include "constants.glsl"
 #include "bright_texels.glsl"

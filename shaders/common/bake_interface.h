@@ -39,6 +39,12 @@ struct SplitBrightPush {
     uint maskSize;  // face size of the light mip the mask indexes; 0: no residual to write
 };
 
+// Each bright texel's centroid and footprint from its block of mip 0 (shaders/bake/bright_moments.comp).
+struct BrightMomentsPush {
+    uint faceSize;   // environment mip 0 face size
+    uint lightSize;  // face size of the light mip the bright texels were taken from
+};
+
 // A sampled prefiltered mip evaluated on a coarser cube and interpolated to its own size
 // (shaders/bake/interpolate_prefilter.comp).
 struct InterpolatePrefilterPush {

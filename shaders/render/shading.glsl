@@ -44,12 +44,16 @@ vec4 sampleMaterial(sampler2D tex, int slot, SurfacePoint s) {
 
 float channel(vec4 v, int c) { return c == 0 ? v.r : c == 1 ? v.g : c == 2 ? v.b : v.a; }
 
-vec3 fresnelSchlick(float cosTheta, vec3 f0) { return f0 + (1.0 - f0) * pow(1.0 - cosTheta, 5.0); }
+// pow() of a negative base is undefined (NaN on lavapipe): a cosine of unit vectors can round
+// to just above 1, so the base is clamped (bit-identical wherever it was already valid).
+float schlickWeight(float cosTheta) { return pow(clamp(1.0 - cosTheta, 0.0, 1.0), 5.0); }
+
+vec3 fresnelSchlick(float cosTheta, vec3 f0) { return f0 + (1.0 - f0) * schlickWeight(cosTheta); }
 
 // The seed's "F" in its IBL code: Schlick at NdotV with the roughness-aware grazing limit
 // max(1 - roughness, F0) (the split-sum shader the seed's code reproduces).
 vec3 fresnelSchlickRoughness(float cosTheta, vec3 f0, float roughness) {
-    return f0 + (max(vec3(1.0 - roughness), f0) - f0) * pow(1.0 - cosTheta, 5.0);
+    return f0 + (max(vec3(1.0 - roughness), f0) - f0) * schlickWeight(cosTheta);
 }
 
 // 3x3 PCF over the comparison sampler (each tap is itself a 2x2 bilinear comparison).

@@ -1,3 +1,5 @@
+// The bake's order of passes and its transfers; the passes themselves live in baker_*.cpp
+// (baker_internal.h says which).
 #include "stages/bake/baker.h"
 
 #include <Imath/half.h>
@@ -9,90 +11,12 @@
 #include <numbers>
 
 #include "pipeline/core/error.h"
-#include "pipeline/gpu/buffer.h"
-#include "pipeline/gpu/gpu_timer.h"
 #include "pipeline/gpu/vk_check.h"
-#include "shaders/common/bake_interface.h"
-#include "stages/bake/light_extraction.h"
-#include "stages/bake/sample_tables.h"
-#include "stages/bake/spherical_harmonics.h"
+#include "stages/bake/baker_internal.h"
 
 namespace heliograph::bake {
-namespace {
 
 using gpu::DescriptorWrite;
-
-constexpr VkFormat kWorkFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
-constexpr VkImageUsageFlags kCubeUsage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
-                                         VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
-constexpr VkImageLayout kGeneral = VK_IMAGE_LAYOUT_GENERAL;
-constexpr VkImageLayout kReadOnly = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
-
-template <typename T>
-std::unique_ptr<gpu::Buffer> tableBuffer(const std::shared_ptr<const gpu::Device>& device, const std::vector<T>& data) {
-    auto b = std::make_unique<gpu::Buffer>(device, std::max<VkDeviceSize>(16, data.size() * sizeof(T)),
-                                           VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
-    if (!data.empty()) b->write(std::span<const T>(data));
-    return b;
-}
-
-}  // namespace
-
-struct Baker::Pipelines {
-    gpu::ComputePipeline equirect, downsample, splitBright, convolve, interpolatePrefilter, convolveExact, brdf, sky;
-    VkSampler equirectSampler, cubeSampler, nearestSampler;
-    gpu::GpuTimer timer;
-    const gpu::Device& device;
-
-    explicit Pipelines(const std::shared_ptr<const gpu::Device>& d)
-        : equirect(d, "bake/equirect_to_cube.comp",
-                   {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
-                   sizeof(EquirectToCubePush)),
-          downsample(d, "bake/downsample_cube.comp",
-                     {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
-                     sizeof(DownsamplePush)),
-          splitBright(d, "bake/split_bright.comp",
-                      {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
-                       VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
-                      sizeof(SplitBrightPush)),
-          convolve(d, "bake/convolve.comp",
-                   {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
-                    VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-                    VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
-                   sizeof(ConvolvePush)),
-          interpolatePrefilter(d, "bake/interpolate_prefilter.comp",
-                               {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
-                                VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
-                               sizeof(InterpolatePrefilterPush)),
-          convolveExact(
-              d, "bake/convolve_exact.comp",
-              {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE,
-               VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
-              sizeof(ConvolveExactPush)),
-          brdf(d, "bake/brdf_lut.comp", {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
-               sizeof(BrdfLutPush)),
-          sky(d, "bake/sky.comp", {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE}, sizeof(SkyPush)),
-          equirectSampler(gpu::createSampler(*d, VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_NEAREST,
-                                             VK_SAMPLER_ADDRESS_MODE_REPEAT, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
-                                             0.0f)),
-          // Bilinear within the nearest mip rather than trilinear: on lavapipe 1.4x faster for the
-          // sampled prefilter at the same measured error (mip 1 of the studio HDR 0.70% / 6.2% mean
-          // / max against 0.70% / 5.6%), since FIS already matches each sample's footprint.
-          cubeSampler(gpu::createSampler(*d, VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_NEAREST,
-                                         VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
-                                         VK_LOD_CLAMP_NONE)),
-          nearestSampler(gpu::createSampler(*d, VK_FILTER_NEAREST, VK_SAMPLER_MIPMAP_MODE_NEAREST,
-                                            VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
-                                            VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE, 0.0f)),
-          timer(d, 4),
-          device(*d) {}
-
-    ~Pipelines() {
-        gpu::destroySampler(device, equirectSampler);
-        gpu::destroySampler(device, cubeSampler);
-        gpu::destroySampler(device, nearestSampler);
-    }
-};
 
 Baker::Baker(std::shared_ptr<const gpu::Device> device, std::shared_ptr<gpu::TexturePool> pool)
     : device_(std::move(device)), pool_(std::move(pool)), p_(std::make_unique<Pipelines>(device_)) {}
@@ -170,20 +94,20 @@ BakeResult Baker::bakeTexture(std::shared_ptr<const gpu::Texture> equirect, cons
                          fmt::format("baking at cube size {} needs {:.0f} MiB of GPU memory; the device "
                                      "budget is {:.0f} MiB",
                                      plan.cubeSize, plan.gpuBytes / 1048576.0, pool_->budget() / 1048576.0));
-    p_->equirect.resetSets();
-    p_->downsample.resetSets();
-    p_->splitBright.resetSets();
-    p_->convolve.resetSets();
-    p_->interpolatePrefilter.resetSets();
-    p_->convolveExact.resetSets();
+    for (gpu::ComputePipeline* p : {&p_->equirect, &p_->downsample, &p_->splitBright, &p_->brightMoments, &p_->convolve,
+                                    &p_->interpolatePrefilter, &p_->convolveExact})
+        p->resetSets();
     const std::uint32_t size = plan.cubeSize;
 
     // Pass 1: equirect -> cube mip 0.
     auto env = pool_->allocCubemap(size, kWorkFormat, plan.envMips, kCubeUsage);
     {
-        EquirectToCubePush push{size, plan.subsamples, settings.intensity,
-                                float(std::cos(settings.rotateDegrees * std::numbers::pi / 180.0)),
-                                float(std::sin(settings.rotateDegrees * std::numbers::pi / 180.0))};
+        const double angle = settings.rotateDegrees * std::numbers::pi / 180.0;
+        EquirectToCubePush push{.faceSize = size,
+                                .subsamples = plan.subsamples,
+                                .intensity = settings.intensity,
+                                .rotationCos = float(std::cos(angle)),
+                                .rotationSin = float(std::sin(angle))};
         VkDescriptorSet set = p_->equirect.makeSet({DescriptorWrite::sampled(equirect->view(), p_->equirectSampler),
                                                     DescriptorWrite::storageImage(env->storageView(0))});
         result.passes.push_back(runPass("equirect_to_cube", [&](VkCommandBuffer cmd) {
@@ -194,156 +118,16 @@ BakeResult Baker::bakeTexture(std::shared_ptr<const gpu::Texture> equirect, cons
     }
     // The environment's mip chain (sampled by filtered importance sampling and by the renderer).
     result.passes.push_back(buildMips(*env, "environment_mips"));
-    const bool fis = settings.filteredImportanceSampling;
 
-    // The brightest texels are taken out of a residual cube and summed exactly by every
-    // convolution (light_extraction.h): small bright sources are what sampling turns into noise
-    // and what a coarse exact sum puts in the wrong place. Only the small light mip comes back to
-    // the host; one pass writes the residual's mip 0 and the mirror mip 0 of the products.
+    // Mip 0 of the prefiltered cube (the mirror) is written with the residual.
     auto prefiltered = pool_->allocCubemap(size, kWorkFormat, plan.prefilteredMips, kCubeUsage);
-    std::shared_ptr<const gpu::Texture> residualEnv = env;
-    BrightTexels bright;
-    double extractMs = 0.0;  // host side: the light mip's readback and the selection
-    if (settings.maxLightTexels > 0) {
-        auto start = std::chrono::steady_clock::now();
-        std::uint32_t lightSize = std::min(settings.lightSourceSize, size), lightMip = 0;
-        while ((size >> lightMip) > lightSize) ++lightMip;
-        bright = extractBrightTexels(readbackLevel(*env, lightMip, kGeneral), lightSize, settings.maxLightTexels,
-                                     settings.lightThreshold);
-        if (bright.count()) residualEnv = pool_->allocCubemap(size, kWorkFormat, plan.envMips, kCubeUsage);
-        extractMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    }
-    {
-        auto mask = tableBuffer(device_, bright.count() ? extractionMask(bright) : std::vector<std::uint32_t>{});
-        const bool split = residualEnv != env;
-        VkDescriptorSet set = p_->splitBright.makeSet(
-            {DescriptorWrite::sampled(env->storageView(0), p_->nearestSampler, kGeneral),
-             DescriptorWrite::storageImage(prefiltered->storageView(0)),
-             DescriptorWrite::storageImage(split ? residualEnv->storageView(0) : prefiltered->storageView(0)),
-             DescriptorWrite::storageBuffer(mask->handle())});
-        SplitBrightPush push{size, split ? bright.size : 0u};
-        result.passes.push_back(runPass("prefilter_mip0", [&](VkCommandBuffer cmd) {
-            gpu::imageBarrier(cmd, *prefiltered, VK_IMAGE_LAYOUT_UNDEFINED, kGeneral);
-            if (split) gpu::imageBarrier(cmd, *residualEnv, VK_IMAGE_LAYOUT_UNDEFINED, kGeneral);
-            p_->splitBright.bind(cmd, set, &push, sizeof push);
-            p_->splitBright.dispatch2D(cmd, size, size, 6);
-        }));
-        if (split) {
-            PassTiming mips = buildMips(*residualEnv, "bright_texel_extraction");
-            mips.wallMs += extractMs;
-            result.passes.push_back(mips);
-        }
-    }
-    result.brightTexels = bright.count();
-    result.brightEnergyFraction = bright.energyFraction;
-    auto lightBuf = tableBuffer(device_, bright.table);
-    // 1e-5 rad on top: the float directions the shader tests against, not the double ones.
-    auto lightCones = tableBuffer(device_, directionCones(bright.table, 8, 1e-5));
+    Residual residual = splitBrightTexels(env, *prefiltered, settings, result.passes);
+    result.brightTexels = residual.bright.count();
+    result.brightEnergyFraction = residual.bright.energyFraction;
+    result.brightestDirections = brightestDirections(residual.bright, kBrightestReported);
 
-    // Pass 2: irradiance.
-    auto irradiance = pool_->allocCubemap(settings.irradianceSize, kWorkFormat, 1, kCubeUsage);
-    if (settings.irradianceMethod == IrradianceMethod::SphericalHarmonics) {
-        auto start = std::chrono::steady_clock::now();
-        std::uint32_t q = std::min(settings.irradianceSourceSize, size), srcMip = 0;
-        while ((size >> srcMip) > q) ++srcMip;
-        Sh9 sh = projectSh9(readbackLevel(*env, srcMip, kGeneral), q);
-        std::vector<float> texels = irradianceCubeSh9(sh, settings.irradianceSize, deringingWindow(sh));
-        gpu::Buffer staging(device_, texels.size() * sizeof(float), VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
-        std::memcpy(staging.mapped(), texels.data(), texels.size() * sizeof(float));
-        device_->submitAndWait([&](VkCommandBuffer cmd) {
-            gpu::imageBarrier(cmd, *irradiance, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
-            gpu::copyBufferToTexture(cmd, staging, 0, *irradiance, 0);
-            gpu::imageBarrier(cmd, *irradiance, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, kGeneral);
-        });
-        // CPU work: the "GPU" time reported is the wall time, so the report compares like with like.
-        double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-        result.passes.push_back(PassTiming{"irradiance", ms, ms});
-    } else if (settings.irradianceMethod == IrradianceMethod::Exact) {
-        std::uint32_t q = std::min(settings.irradianceSourceSize, size);
-        result.passes.push_back(runExact(
-            "irradiance", *residualEnv, q, *irradiance, 0, false, 0.0f, *lightBuf, bright.count(),
-            [&](VkCommandBuffer cmd) { gpu::imageBarrier(cmd, *irradiance, VK_IMAGE_LAYOUT_UNDEFINED, kGeneral); }));
-    } else {
-        SampleTable table = irradianceSamples(settings.irradianceSamples, size, plan.envMips, fis);
-        auto buf = tableBuffer(device_, table.data);
-        // The seed's method: cosine samples of the whole environment, no bright-texel sum.
-        auto noLights = tableBuffer(device_, std::vector<float>{});
-        VkDescriptorSet set = p_->convolve.makeSet({DescriptorWrite::sampled(env->view(), p_->cubeSampler, kGeneral),
-                                                    DescriptorWrite::storageImage(irradiance->storageView(0)),
-                                                    DescriptorWrite::storageBuffer(buf->handle()),
-                                                    DescriptorWrite::storageBuffer(noLights->handle()),
-                                                    DescriptorWrite::storageBuffer(noLights->handle())});
-        ConvolvePush push{settings.irradianceSize,
-                          table.count,
-                          settings.rotatePerTexel ? 1u : 0u,
-                          float(1.0 / table.weightSum),
-                          0u,
-                          0u,
-                          0.0f,
-                          0.0f};
-        result.passes.push_back(runPass("irradiance", [&](VkCommandBuffer cmd) {
-            gpu::imageBarrier(cmd, *irradiance, VK_IMAGE_LAYOUT_UNDEFINED, kGeneral);
-            p_->convolve.bind(cmd, set, &push, sizeof push);
-            p_->convolve.dispatch2D(cmd, push.faceSize, push.faceSize, 6);
-        }));
-    }
-
-    // Pass 3: prefiltered GGX mips (mip 0, the mirror, was written with the residual above).
-    for (std::uint32_t m = 1; m < plan.prefilteredMips; ++m) {
-        double roughness = mipRoughness(m, plan.prefilteredMips);
-        // Exact sums where the lobe is wide and the mip small enough for one to be cheap.
-        std::uint32_t q =
-            settings.prefilterMethod == PrefilterMethod::Hybrid && (size >> m) <= settings.maxExactOutputSize
-                ? exactSourceSize(roughness, settings.maxExactSourceSize, size)
-                : 0u;
-        if (q) {
-            result.passes.push_back(runExact(fmt::format("prefilter_mip{}", m), *residualEnv, q, *prefiltered, m, true,
-                                             float(roughness * roughness), *lightBuf, bright.count(), nullptr));
-            continue;
-        }
-        SampleTable table = ggxSamples(settings.prefilterSamples, roughness, size, plan.envMips, fis,
-                                       settings.maxLightTexels > 0 ? kFisLodBiasResidual : kFisLodBiasPlain);
-        auto buf = tableBuffer(device_, table.data);
-        // W = E[NoL+] under the GGX pdf, estimated by the same samples, so the sampled and the
-        // exact parts share one normalisation.
-        const double w = table.weightSum / settings.prefilterSamples;
-        const std::uint32_t mipSize = std::max(1u, size >> m);
-        const std::uint32_t evalSize = sampledEvaluationSize(roughness, mipSize, settings.lobeTexels);
-        // Evaluated at the mip's size, or on a coarser cube and interpolated (lobeTexels).
-        std::shared_ptr<const gpu::Texture> coarse;
-        if (evalSize < mipSize) coarse = pool_->allocCubemap(evalSize, kWorkFormat, 1, kCubeUsage);
-        // The bright texels go on the coarse cube too unless the lobe's horizon kink matters.
-        const bool lightsCoarse = !coarse || ggxHorizonSlope(roughness * roughness) <= kMaxInterpolatedHorizonSlope;
-        VkDescriptorSet set = p_->convolve.makeSet(
-            {DescriptorWrite::sampled(residualEnv->view(), p_->cubeSampler, kGeneral),
-             DescriptorWrite::storageImage(coarse ? coarse->storageView(0) : prefiltered->storageView(m)),
-             DescriptorWrite::storageBuffer(buf->handle()), DescriptorWrite::storageBuffer(lightBuf->handle()),
-             DescriptorWrite::storageBuffer(lightCones->handle())});
-        ConvolvePush push{evalSize,
-                          table.count,
-                          settings.rotatePerTexel ? 1u : 0u,
-                          float(1.0 / table.weightSum),
-                          coarse ? 1u : 0u,
-                          lightsCoarse ? bright.count() : 0u,
-                          float(1.0 / (4.0 * w)),
-                          float(roughness * roughness)};
-        VkDescriptorSet interpolateSet = VK_NULL_HANDLE;
-        if (coarse)
-            interpolateSet = p_->interpolatePrefilter.makeSet(
-                {DescriptorWrite::sampled(coarse->view(), p_->cubeSampler, kGeneral),
-                 DescriptorWrite::storageImage(prefiltered->storageView(m)),
-                 DescriptorWrite::storageBuffer(lightBuf->handle()), DescriptorWrite::storageBuffer(lightCones->handle())});
-        result.passes.push_back(runPass(fmt::format("prefilter_mip{}", m), [&](VkCommandBuffer cmd) {
-            if (coarse) gpu::imageBarrier(cmd, *coarse, VK_IMAGE_LAYOUT_UNDEFINED, kGeneral);
-            p_->convolve.bind(cmd, set, &push, sizeof push);
-            p_->convolve.dispatch2D(cmd, push.faceSize, push.faceSize, 6);
-            if (!coarse) return;
-            gpu::computeToComputeBarrier(cmd);
-            InterpolatePrefilterPush ip{mipSize, lightsCoarse ? 0u : bright.count(), push.lightScale, push.alpha};
-            p_->interpolatePrefilter.bind(cmd, interpolateSet, &ip, sizeof ip);
-            p_->interpolatePrefilter.dispatch2D(cmd, mipSize, mipSize, 6);
-        }));
-    }
+    auto irradiance = bakeIrradiance(*env, residual, settings, plan, result.passes);
+    bakePrefiltered(*prefiltered, residual, settings, plan, result.passes);
     // Products rest in SHADER_READ_ONLY_OPTIMAL: readback and the renderer expect it.
     device_->submitAndWait([&](VkCommandBuffer cmd) {
         for (const auto* t : {env.get(), irradiance.get(), prefiltered.get()})
@@ -392,126 +176,6 @@ std::vector<float> Baker::readbackLevel(const gpu::Texture& t, std::uint32_t mip
     std::vector<float> out(texels * 4);
     std::memcpy(out.data(), staging.mapped(), out.size() * sizeof(float));
     return out;
-}
-
-PassTiming Baker::runExact(const std::string& name, const gpu::Texture& env, std::uint32_t srcSize,
-                           const gpu::Texture& dst, std::uint32_t dstMip, bool ggx, float alpha,
-                           const gpu::Buffer& lights, std::uint32_t lightCount,
-                           const std::function<void(VkCommandBuffer)>& before) {
-    // The source mip whose faces are srcSize texels wide.
-    std::uint32_t srcMip = 0;
-    while ((env.desc().width >> srcMip) > srcSize) ++srcMip;
-    auto buf = tableBuffer(device_, cubeTexelTable(srcSize));
-    auto cones = tableBuffer(device_, cubeTileCones(srcSize));
-    VkDescriptorSet set = p_->convolveExact.makeSet(
-        {DescriptorWrite::sampled(env.storageView(srcMip), p_->nearestSampler, kGeneral),
-         DescriptorWrite::storageImage(dst.storageView(dstMip)), DescriptorWrite::storageBuffer(buf->handle()),
-         DescriptorWrite::storageBuffer(cones->handle()), DescriptorWrite::storageBuffer(lights.handle())});
-    ConvolveExactPush push{std::max(1u, dst.desc().width >> dstMip), srcSize, ggx ? 1u : 0u, alpha, lightCount};
-    return runPass(name, [&](VkCommandBuffer cmd) {
-        if (before) before(cmd);
-        p_->convolveExact.bind(cmd, set, &push, sizeof push);
-        p_->convolveExact.dispatch2D(cmd, push.faceSize, push.faceSize, 6);
-    });
-}
-
-std::shared_ptr<const gpu::Texture> Baker::generateSky(const SkyParams& sky, std::uint32_t height, PassTiming* timing) {
-    p_->sky.resetSets();
-    const std::uint32_t width = 2 * height;
-    auto tex =
-        pool_->alloc2D(width, height, kWorkFormat, 1,
-                       VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
-    glm::dvec3 s = sky.sunDirection();
-    glm::vec3 sun = sky.sunColor * sky.sunIntensity;
-    // A disc a fraction of a pixel wide needs more subsamples to keep its energy.
-    double pixelDeg = 180.0 / height;
-    std::uint32_t n = std::clamp(static_cast<std::uint32_t>(std::ceil(4.0 * pixelDeg / sky.sunSize)), 4u, 16u);
-    SkyPush push{width,
-                 height,
-                 n,
-                 float(s.x),
-                 float(s.y),
-                 float(s.z),
-                 float(std::cos(0.5 * sky.sunSize * std::numbers::pi / 180.0)),
-                 sun.x,
-                 sun.y,
-                 sun.z,
-                 sky.zenith.x,
-                 sky.zenith.y,
-                 sky.zenith.z,
-                 sky.horizon.x,
-                 sky.horizon.y,
-                 sky.horizon.z,
-                 sky.ground.x,
-                 sky.ground.y,
-                 sky.ground.z};
-    VkDescriptorSet set = p_->sky.makeSet({DescriptorWrite::storageImage(tex->view())});
-    PassTiming t = runPass("sky", [&](VkCommandBuffer cmd) {
-        gpu::imageBarrier(cmd, *tex, VK_IMAGE_LAYOUT_UNDEFINED, kGeneral);
-        p_->sky.bind(cmd, set, &push, sizeof push);
-        p_->sky.dispatch2D(cmd, width, height, 1);
-        gpu::imageBarrier(cmd, *tex, kGeneral, kReadOnly);
-    });
-    if (timing) *timing = t;
-    return tex;
-}
-
-BakeResult Baker::bakeSky(const SkyParams& sky, const BakeSettings& settings,
-                          std::shared_ptr<const gpu::Texture> brdfLut) {
-    // The sky is generated at twice the cube's resolution along a meridian (height = 2 x cube),
-    // the same ratio a loaded HDR gets by default.
-    std::uint32_t cube = settings.cubeSize ? settings.cubeSize : 256;
-    PassTiming skyTiming;
-    auto latlong = generateSky(sky, 2 * cube, &skyTiming);
-    BakeSettings s = settings;
-    s.cubeSize = cube;
-    BakeResult r = bakeTexture(std::move(latlong), s, std::move(brdfLut), "SkyLight(" + sky.canonical() + ")");
-    r.passes.insert(r.passes.begin(), skyTiming);
-    return r;
-}
-
-std::shared_ptr<const gpu::Texture> Baker::bakeBrdfLut(const BakeSettings& settings, PassTiming* timing) {
-    p_->brdf.resetSets();
-    const std::uint32_t size = settings.lutSize;
-    auto scratch =
-        pool_->alloc2D(size, size, kWorkFormat, 1,
-                       VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
-    std::vector<float> nodes;
-    if (settings.lutMethod == LutMethod::Quadrature)
-        for (auto [x, w] : gaussLegendre(settings.lutSamples)) nodes.insert(nodes.end(), {float(x), float(w)});
-    auto buf = tableBuffer(device_, nodes);
-    VkDescriptorSet set = p_->brdf.makeSet(
-        {DescriptorWrite::storageImage(scratch->view()), DescriptorWrite::storageBuffer(buf->handle())});
-    BrdfLutPush push{size, settings.lutSamples, settings.lutMethod == LutMethod::Quadrature ? 1u : 0u};
-    PassTiming t = runPass("brdf_lut", [&](VkCommandBuffer cmd) {
-        gpu::imageBarrier(cmd, *scratch, VK_IMAGE_LAYOUT_UNDEFINED, kGeneral);
-        p_->brdf.bind(cmd, set, &push, sizeof push);
-        p_->brdf.dispatch2D(cmd, size, size, 1);
-        gpu::imageBarrier(cmd, *scratch, kGeneral, kReadOnly);
-    });
-    HostTexture host = readback(*scratch);
-    std::vector<std::uint16_t> rg(std::size_t(size) * size * 2);
-    for (std::size_t i = 0; i < std::size_t(size) * size; ++i) {
-        rg[2 * i] = Imath::half(host.levels[0][4 * i]).bits();
-        rg[2 * i + 1] = Imath::half(host.levels[0][4 * i + 1]).bits();
-    }
-    auto lut = uploadBrdfLut(rg, size);
-    if (timing) *timing = t;
-    return lut;
-}
-
-std::shared_ptr<const gpu::Texture> Baker::uploadBrdfLut(const std::vector<std::uint16_t>& rgHalf, std::uint32_t size) {
-    auto lut =
-        pool_->alloc2D(size, size, VK_FORMAT_R16G16_SFLOAT, 1,
-                       VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
-    gpu::Buffer staging(device_, rgHalf.size() * 2, VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
-    std::memcpy(staging.mapped(), rgHalf.data(), rgHalf.size() * 2);
-    device_->submitAndWait([&](VkCommandBuffer cmd) {
-        gpu::imageBarrier(cmd, *lut, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
-        gpu::copyBufferToTexture(cmd, staging, 0, *lut, 0);
-        gpu::imageBarrier(cmd, *lut, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, kReadOnly);
-    });
-    return lut;
 }
 
 HostTexture Baker::readback(const gpu::Texture& t) const {

@@ -15,6 +15,8 @@
 #include "stages/bake/sky_params.h"
 #include "stages/environment/environment.h"
 
+#include <glm/glm.hpp>
+
 #include <memory>
 #include <string>
 #include <vector>
@@ -34,7 +36,12 @@ struct BakeResult {
     std::shared_ptr<const gpu::Texture> source;  // the lat-long baked (2D RGBA32F), for error estimates
     std::uint32_t brightTexels = 0;     // texels summed exactly in the sampled mips
     double brightEnergyFraction = 0.0;  // the share of the environment's power they carry
+    // The centroids of the most powerful bright texels (at most kBrightestReported), most
+    // powerful first: the error estimate probes the texels whose horizon passes through them.
+    std::vector<glm::vec3> brightestDirections;
 };
+
+inline constexpr std::size_t kBrightestReported = 4;
 
 // A float RGBA (or RG) copy of a texture's texels in KTX2 order: per mip, faces consecutively.
 struct HostTexture {
@@ -79,6 +86,18 @@ public:
 
 private:
     struct Pipelines;
+    struct Residual;
+    // The bright texels out of env into a residual cube, and the mirror mip 0 of `prefiltered`.
+    Residual splitBrightTexels(const std::shared_ptr<const gpu::Texture>& env, const gpu::Texture& prefiltered,
+                               const BakeSettings& settings, std::vector<PassTiming>& passes);
+    std::shared_ptr<const gpu::Texture> bakeIrradiance(const gpu::Texture& env, const Residual& residual,
+                                                       const BakeSettings& settings, const BakePlan& plan,
+                                                       std::vector<PassTiming>& passes);
+    void bakePrefiltered(const gpu::Texture& prefiltered, const Residual& residual, const BakeSettings& settings,
+                         const BakePlan& plan, std::vector<PassTiming>& passes);
+    PassTiming runSampledPrefilter(const std::string& name, const gpu::Texture& prefiltered, std::uint32_t mip,
+                                   double roughness, const Residual& residual, const BakeSettings& settings,
+                                   const BakePlan& plan);
     PassTiming runPass(const std::string& name, const std::function<void(VkCommandBuffer)>& record);
     // Rebuilds mips 1.. of a cube from its mip 0 (solid-angle weighted), in GENERAL layout.
     PassTiming buildMips(const gpu::Texture& cube, const std::string& name);
@@ -86,7 +105,7 @@ private:
     std::vector<float> readbackLevel(const gpu::Texture& t, std::uint32_t mip, VkImageLayout layout) const;
     // One exact-summation pass (convolve_exact.comp) from env's srcSize mip into dst's dstMip.
     PassTiming runExact(const std::string& name, const gpu::Texture& env, std::uint32_t srcSize, const gpu::Texture& dst,
-                        std::uint32_t dstMip, bool ggx, float alpha, const gpu::Buffer& lights, std::uint32_t lightCount,
+                        std::uint32_t dstMip, bool ggx, float alpha, const Residual& residual,
                         const std::function<void(VkCommandBuffer)>& before);
 
     std::shared_ptr<const gpu::Device> device_;

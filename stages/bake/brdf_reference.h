@@ -23,6 +23,11 @@ inline constexpr std::array<LutReference, 11> kLutReference{{
     {0.1, 1.0, 0.73634, 0.02387},  {0.01, 1.0, 0.91107, 0.04278},
 }};
 
+// The LUT's (A, B) at one (NdotV, roughness) by fp64 quadrature over the GGX-sampled estimator
+// with the horizon found in closed form (brdf_reference.cpp): `panels` x `nodes` Gauss-Legendre
+// points along the GGX CDF, `nodes` along phi. Matches kLutReference to ~1e-6 at the defaults.
+glm::dvec2 lutReferenceFp64(double NoV, double roughness, std::uint32_t panels = 8, std::uint32_t nodes = 16);
+
 // Bilinear lookup at (NoV, roughness), texel centres at (i + 0.5) / size, clamped.
 inline glm::dvec2 lookupLut(const HostTexture& lut, double NoV, double roughness) {
     const double n = lut.width;

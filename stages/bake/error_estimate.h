@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -22,10 +23,18 @@ struct ProductError {
 };
 
 // `source` is the lat-long the bake read (as uploaded, before --intensity and --rotate);
-// `maxReferenceWidth` bounds the reference's resolution (it is box-downsampled to at most that).
+// `maxReferenceWidth` bounds the reference's resolution (it is box-downsampled to at most that,
+// and summed at full resolution where the kernel is not smooth). Besides `texelsPerProduct`
+// fixed texels, each product is probed at `ringTexels` texels around each of the bake's
+// brightest sources whose horizon passes through it (where a bright source is partly seen).
 std::vector<ProductError> estimateErrors(const Baker& baker, const BakeResult& result, const BakeSettings& settings,
                                          const reference::LatLong& source, std::uint32_t texelsPerProduct = 48,
-                                         std::uint32_t maxReferenceWidth = 512);
+                                         std::uint32_t maxReferenceWidth = 512, std::uint32_t ringTexels = 16);
+
+// Up to `count` texels (face, x, y) of a size^2 cube, one per sector of azimuth around `source`,
+// each the closest in its sector to the great circle n.source = 0.
+std::vector<std::array<std::uint32_t, 3>> horizonRingTexels(std::uint32_t size, const glm::dvec3& source,
+                                                            std::uint32_t count);
 
 nlohmann::json errorsJson(const std::vector<ProductError>& errors, std::uint32_t referenceWidth);
 

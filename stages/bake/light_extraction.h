@@ -5,6 +5,8 @@
 // environment samples well.
 #pragma once
 
+#include <glm/glm.hpp>
+
 #include <cstdint>
 #include <vector>
 
@@ -28,5 +30,8 @@ BrightTexels extractBrightTexels(const std::vector<float>& level, std::uint32_t 
 // in mip 0, so that the mip chain rebuilt from it carries exactly the energy the exact sum does
 // not.
 std::vector<std::uint32_t> extractionMask(const BrightTexels& bright);
+
+// The directions of the `count` most powerful bright texels, most powerful first.
+std::vector<glm::vec3> brightestDirections(const BrightTexels& bright, std::size_t count);
 
 }  // namespace heliograph::bake

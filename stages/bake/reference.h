@@ -25,18 +25,36 @@ LatLong constantLatLong(std::uint32_t width, glm::vec3 value);
 LatLong sunLatLong(std::uint32_t width, glm::dvec3 dir, double radiusDeg, double radiance, double sky);
 
 // Precomputed pixel directions and solid angles (exact: (2pi/W) (cos theta0 - cos theta1)).
+// Each pixel is a box of constant radiance. Where the kernel is not smooth across a bright pixel
+// (above 4x the mean luminance), it is integrated over the pixel's footprint rather than at its
+// centre: a bright pixel that straddles n's horizon (the kink of max(0, n.l): a bright source
+// there is partly seen) is split into 8 x 8 sub-pixels, and so is any pixel inside a narrow GGX
+// lobe's core. With `fine`, the full-resolution image `src` was box-downsampled from
+// (downsample(fine, fine.width / src.width)), bright and core pixels are summed over fine's
+// pixels instead (bright ones split again where they straddle the horizon): the cost of the
+// coarse image with the accuracy of the fine one where it matters.
 class SourceIntegrator {
 public:
-    explicit SourceIntegrator(const LatLong& src);
+    explicit SourceIntegrator(const LatLong& src, const LatLong* fine = nullptr);
     // E(n) / pi.
     glm::dvec3 irradiance(const glm::dvec3& n) const;
     // The prefiltered radiance with v = n: integral L D(h) NoL / integral D(h) NoL over NoL > 0.
     glm::dvec3 prefiltered(const glm::dvec3& n, double roughness) const;
 
+    struct Rows {
+        std::vector<double> omega;       // pixel solid angle per row
+        std::vector<double> sinRadius;   // sin of an angle holding every pixel of the row around its centre
+    };
+
 private:
+    template <typename Kernel>
+    void integrate(const glm::dvec3& n, double coreCos, Kernel kernel, glm::dvec3& sum, double& wsum) const;
+
     const LatLong& src_;
+    const LatLong* fine_;
     std::vector<glm::dvec3> dirs_;
-    std::vector<double> omega_;
+    Rows rows_, fineRows_;
+    std::vector<bool> bright_, fineBright_;  // above 4x the mean luminance: refined
 };
 
 // The mean radiance over cube texel (x, y) of `face` (face size `size`), by n x n subsamples of
