@@ -27,8 +27,9 @@ int complexityLevel(std::string_view name);
 //  options: tangents, limit projection, where errors point, warning sink
 scene::TriangleMesh refineMesh(const scene::Mesh& cage, int level, const RefineOptions& options = {});
 
-// Per-vertex tangents (xyz, w = bitangent sign) accumulated per triangle from positions, normals
-// and uvs, then orthogonalised against the normal. Leaves `mesh.tangents` empty without uvs.
+// Per-vertex MikkTSpace-compatible tangents (xyz, w = bitangent sign; tangents.cpp). A vertex
+// whose triangles map uvs with both orientations is split (positions, normals, uvs and colours
+// grow, indices are rewritten). Leaves `mesh.tangents` empty without uvs.
 void computeTangents(scene::TriangleMesh& mesh);
 
 }  // namespace heliograph::subdivide
