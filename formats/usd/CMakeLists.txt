@@ -9,7 +9,14 @@ add_library(heliograph_usd STATIC
   parser_integers.cpp
   parser_checks.cpp
   parser_header.cpp
+  shared_bytes.cpp
   usdz.cpp
+  crate_codec.cpp
+  crate_sections.cpp
+  crate_paths.cpp
+  crate_arrays.cpp
+  crate_values.cpp
+  crate_layer.cpp
   asset_resolver.cpp
   stage.cpp
   xform.cpp
@@ -20,4 +27,5 @@ add_library(heliograph_usd STATIC
   inspect.cpp
 )
 target_include_directories(heliograph_usd PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(heliograph_usd PUBLIC heliograph_scene heliograph_core glm::glm fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(heliograph_usd PUBLIC heliograph_scene heliograph_core glm::glm fmt::fmt nlohmann_json::nlohmann_json
+                                      PRIVATE PkgConfig::LZ4 Imath::Imath)

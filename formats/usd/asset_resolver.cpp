@@ -69,6 +69,20 @@ bool AssetResolver::exists(const std::string& resolved) {
     return fs::is_regular_file(resolved, ec);
 }
 
+std::optional<SharedBytes> AssetResolver::bytes(const std::string& resolved) {
+    std::string pkg, member;
+    std::error_code ec;
+    if (splitPackagePath(resolved, pkg, member)) {
+        if (!fs::is_regular_file(pkg, ec)) return std::nullopt;
+        auto p = package(pkg);
+        const ZipMember* m = p->find(member);
+        if (!m) return std::nullopt;
+        return p->shared(*m);
+    }
+    if (!fs::is_regular_file(resolved, ec)) return std::nullopt;
+    return mapFile(resolved);
+}
+
 std::optional<std::string> AssetResolver::read(const std::string& resolved) {
     std::string pkg, member;
     if (splitPackagePath(resolved, pkg, member)) {

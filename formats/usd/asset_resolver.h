@@ -23,6 +23,9 @@ public:
     std::string resolve(const std::string& authored, const std::string& anchorLayer) const;
     // The bytes of a resolved asset, or nullopt when it does not exist.
     std::optional<std::string> read(const std::string& resolved);
+    // The same bytes without a copy: a plain file memory-mapped, a package member as a view into
+    // its (mapped) package. Throws InputError when an existing file cannot be mapped.
+    std::optional<SharedBytes> bytes(const std::string& resolved);
     bool exists(const std::string& resolved);
     // Opens the package at `path` (cached).
     std::shared_ptr<const UsdzPackage> package(const std::string& path);

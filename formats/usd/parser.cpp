@@ -422,7 +422,8 @@ std::shared_ptr<Layer> parseUsda(std::string_view text, const std::string& ident
     if (text.size() >= 3 && static_cast<unsigned char>(text[0]) == 0xEF &&
         static_cast<unsigned char>(text[1]) == 0xBB && static_cast<unsigned char>(text[2]) == 0xBF)
         text.remove_prefix(3);
-    if (text.substr(0, 8) == "PXR-USDC") throw InputError(identifier, "binary USD (crate) is not supported yet");
+    if (text.substr(0, 8) == "PXR-USDC")
+        throw InputError(identifier, "a binary USD (crate) file, not usda text (readLayer reads both)");
     checkUsdaHeader(text, identifier);
     Parser parser(text, identifier, *layer);
     parser.parseLayer();

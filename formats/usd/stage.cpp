@@ -1,5 +1,6 @@
 #include "formats/usd/stage.h"
 
+#include "formats/usd/crate.h"
 #include "formats/usd/parser.h"
 #include "pipeline/core/error.h"
 
@@ -50,12 +51,12 @@ std::shared_ptr<Layer> readLayer(const std::string& resolved, AssetResolver& res
         auto package = resolver.package(id);
         id = id + "[" + package->members().front().name + "]";
     }
-    if (endsWith(lower(id), ".usdc") || endsWith(lower(id), ".usdc]"))
-        throw InputError(id, "binary USD (crate) is not supported yet");
-    auto bytes = resolver.read(id);
+    auto bytes = resolver.bytes(id);
     if (!bytes) throw InputError(id, "cannot read layer");
-    if (bytes->compare(0, 8, "PXR-USDC") == 0) throw InputError(id, "binary USD (crate) is not supported yet");
-    return parseUsda(*bytes, id);
+    // Crate or text by the first bytes, never by the extension (OpenUSD's .usd format sniffs the
+    // same way; a package member too).
+    if (isCrate(bytes->data)) return readCrate(std::move(*bytes), id);
+    return parseUsda(bytes->data, id);
 }
 
 struct Stage::Impl {

@@ -77,7 +77,7 @@ struct PropertyOpinion {
 
 class Stage {
 public:
-    // Opens `rootLayer` (usda, .usd text, or .usdz) and composes it. Throws InputError.
+    // Opens `rootLayer` (usda, usdc, .usd of either kind, or .usdz) and composes it. Throws InputError.
     static std::unique_ptr<Stage> open(const std::string& rootLayer, const StageOptions& options = {});
 
     const std::deque<Prim>& prims() const { return prims_; }
@@ -126,8 +126,8 @@ private:
     StageOptions options_;
 };
 
-// Reads and parses one layer file (or package root). Binary crate input → InputError
-// "binary USD (crate) is not supported yet".
+// Reads one layer file (or package root): binary crate when its first bytes say PXR-USDC, usda
+// text otherwise. Throws InputError.
 std::shared_ptr<Layer> readLayer(const std::string& resolvedPath, AssetResolver& resolver);
 
 }  // namespace heliograph::usd

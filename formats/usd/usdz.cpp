@@ -5,33 +5,31 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <fstream>
-#include <sstream>
 
 namespace heliograph::usd {
 
 namespace {
-std::uint32_t le16(const std::string& d, std::size_t at) {
+std::uint32_t le16(std::string_view d, std::size_t at) {
     return static_cast<unsigned char>(d[at]) | (static_cast<unsigned char>(d[at + 1]) << 8);
 }
-std::uint32_t le32(const std::string& d, std::size_t at) {
+std::uint32_t le32(std::string_view d, std::size_t at) {
     return le16(d, at) | (le16(d, at + 2) << 16);
 }
 }  // namespace
 
 std::shared_ptr<const UsdzPackage> UsdzPackage::open(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path, "cannot open USDZ package");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return fromBytes(ss.str(), path);
+    return index(mapFile(path), path);
 }
 
 std::shared_ptr<const UsdzPackage> UsdzPackage::fromBytes(std::string bytes, const std::string& path) {
+    return index(ownBytes(std::move(bytes)), path);
+}
+
+std::shared_ptr<const UsdzPackage> UsdzPackage::index(SharedBytes bytes, const std::string& path) {
     auto pkg = std::make_shared<UsdzPackage>();
     pkg->path_ = path;
     pkg->data_ = std::move(bytes);
-    const std::string& d = pkg->data_;
+    const std::string_view d = pkg->data_.data;
     auto bad = [&](const std::string& why) { throw InputError(path, "invalid USDZ package: " + why); };
     if (d.size() < 22) bad("too small for a zip archive");
     // The end-of-central-directory record sits in the last 64 KiB (22 bytes + comment).
@@ -52,7 +50,7 @@ std::shared_ptr<const UsdzPackage> UsdzPackage::fromBytes(std::string bytes, con
         std::uint32_t nameLen = le16(d, p + 28), extraLen = le16(d, p + 30), commentLen = le16(d, p + 32);
         std::uint64_t local = le32(d, p + 42);
         if (p + 46 + nameLen > d.size()) bad("corrupt central directory");
-        std::string name = d.substr(p + 46, nameLen);
+        std::string name(d.substr(p + 46, nameLen));
         p += 46 + nameLen + extraLen + commentLen;
         if (name.empty() || name.back() == '/') continue;  // directory entries
         if (method != 0) bad(fmt::format("member '{}' is compressed (USDZ requires stored members)", name));

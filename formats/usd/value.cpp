@@ -195,11 +195,13 @@ const TimeSamples* Value::timeSamples() const {
 std::string Value::typeLabel() const {
     static const char* names[] = {"None",  "bool",  "int",   "double",    "string",
                                   "token", "asset", "path",  "numbers",   "list",
-                                  "reference", "dictionary", "timeSamples", "listOp"};
-    return names[v.index()];
+                                  "reference", "dictionary", "timeSamples", "listOp", "lazy"};
+    return names[resolved().v.index()];
 }
 
-bool valuesEqual(const Value& a, const Value& b) {
+bool valuesEqual(const Value& lazyA, const Value& lazyB) {
+    const Value& a = lazyA.resolved();
+    const Value& b = lazyB.resolved();
     if (a.v.index() != b.v.index()) {
         std::string sa, sb;
         if (a.asString(sa) && b.asString(sb)) return sa == sb;

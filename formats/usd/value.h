@@ -55,6 +55,7 @@ using ValueList = std::vector<Value>;
 struct Dictionary;
 struct TimeSamples;
 struct ListOp;
+struct LazyValue;
 
 struct Token {
     std::string str;
@@ -92,19 +93,23 @@ struct List {
 };
 
 struct Value {
-    // monostate is the value block `None`.
+    // monostate is the value block `None`. A LazyValue (crate arrays) stands for the value it
+    // decodes to: every accessor below sees that value, never the LazyValue.
     std::variant<std::monostate, bool, std::int64_t, double, std::string, Token, AssetPath, SdfPath,
                  NumArray, List, Reference, std::shared_ptr<const Dictionary>,
-                 std::shared_ptr<const TimeSamples>, std::shared_ptr<const ListOp>>
+                 std::shared_ptr<const TimeSamples>, std::shared_ptr<const ListOp>,
+                 std::shared_ptr<const LazyValue>>
         v;
 
     Value() = default;
     template <typename T>
     Value(T x) : v(std::move(x)) {}
 
-    bool isNone() const { return std::holds_alternative<std::monostate>(v); }
+    // This value, or the one a LazyValue decodes to (which may throw InputError).
+    const Value& resolved() const;
+    bool isNone() const { return std::holds_alternative<std::monostate>(resolved().v); }
     template <typename T>
-    const T* get() const { return std::get_if<T>(&v); }
+    const T* get() const { return std::get_if<T>(&resolved().v); }
 
     // Lenient accessors for what the schema readers need.
     bool asDouble(double& out) const;               // bool/int/double/1-number NumArray
@@ -117,6 +122,19 @@ struct Value {
     const TimeSamples* timeSamples() const;
     std::string typeLabel() const;  // for diagnostics
 };
+
+// A value read from a file only when first asked for (a crate layer's numeric arrays). resolve()
+// decodes once, is safe to call from several threads, and throws InputError naming the file
+// when the bytes turn out corrupt.
+struct LazyValue {
+    virtual ~LazyValue() = default;
+    virtual const Value& resolve() const = 0;
+};
+
+inline const Value& Value::resolved() const {
+    if (auto* lazy = std::get_if<std::shared_ptr<const LazyValue>>(&v)) return (*lazy)->resolve();
+    return *this;
+}
 
 struct Dictionary {
     std::map<std::string, Value> entries;

@@ -29,9 +29,10 @@ inline std::string_view asText(const std::uint8_t* data, std::size_t size) {
     return {reinterpret_cast<const char*>(data), size};
 }
 
-// The five targets. Each returns 0; see fuzz_*.cpp.
+// The targets. Each returns 0; see fuzz_*.cpp.
 int usda(const std::uint8_t* data, std::size_t size);
 int usdz(const std::uint8_t* data, std::size_t size);
+int usdc(const std::uint8_t* data, std::size_t size);
 int gltf(const std::uint8_t* data, std::size_t size);
 int latlong(const std::uint8_t* data, std::size_t size);
 int ktx2(const std::uint8_t* data, std::size_t size);

@@ -13,11 +13,14 @@ heliograph_test(heliograph_asset_root_tests SOURCES asset_root_test.cpp
   LIBS heliograph_robustness_support LABELS unit)
 heliograph_test(heliograph_bad_gltf_tests SOURCES bad_gltf_test.cpp
   LIBS heliograph_robustness_support LABELS unit)
+heliograph_test(heliograph_bad_crate_tests SOURCES bad_crate_test.cpp crate_surgery.cpp
+  LIBS heliograph_robustness_support PkgConfig::LZ4 LABELS unit)
 
 # The fuzz targets as plain functions, replayed over tests/fuzz/regressions/<target>/.
 set(_fuzz ${CMAKE_SOURCE_DIR}/tests/fuzz)
 heliograph_test(heliograph_fuzz_regression_tests
   SOURCES fuzz_regression_test.cpp ${_fuzz}/fuzz_support.cpp ${_fuzz}/fuzz_usda.cpp ${_fuzz}/fuzz_usdz.cpp
+          ${_fuzz}/fuzz_usdc.cpp ${CMAKE_SOURCE_DIR}/tests/formats/usd/layer_compare.cpp
           ${_fuzz}/fuzz_gltf.cpp ${_fuzz}/fuzz_latlong.cpp ${_fuzz}/fuzz_ktx2.cpp bad_files.cpp
   LIBS heliograph_usd heliograph_gltf heliograph_image heliograph_ktx2 heliograph_subdivide heliograph_core
        OpenImageIO::OpenImageIO

@@ -47,7 +47,7 @@ TEST_P(FuzzRegression, EveryRegressionInputIsRefusedOrAccepted) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Robustness, FuzzRegression,
-                         ::testing::Values(Target{"usda", &fuzz::usda}, Target{"usdz", &fuzz::usdz},
+                         ::testing::Values(Target{"usda", &fuzz::usda}, Target{"usdz", &fuzz::usdz}, Target{"usdc", &fuzz::usdc},
                                            Target{"gltf", &fuzz::gltf}, Target{"latlong", &fuzz::latlong},
                                            Target{"ktx2", &fuzz::ktx2}),
                          [](const auto& info) { return info.param.name; });

@@ -3,3 +3,5 @@ heliograph_test(usd_composition_test SOURCES usd_composition_test.cpp LIBS helio
 heliograph_test(usd_import_test SOURCES usd_import_test.cpp usd_xform_test.cpp LIBS heliograph_usd LABELS unit)
 heliograph_test(usd_usdz_test SOURCES usd_usdz_test.cpp LIBS heliograph_usd LABELS unit)
 heliograph_test(usd_shared_assets_test SOURCES usd_shared_assets_test.cpp LIBS heliograph_usd LABELS unit)
+heliograph_test(usd_crate_test SOURCES usd_crate_test.cpp layer_compare.cpp usda_writer.cpp LIBS heliograph_usd LABELS unit)
+target_link_libraries(usd_crate_test PRIVATE PkgConfig::LZ4)

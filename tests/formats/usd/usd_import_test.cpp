@@ -256,13 +256,15 @@ TEST(usdImport, InvalidTopologyNamesThePrim) {
     expectTopologyError("[2, 2]", "[0, 1, 2, 3]", "at least 3");
 }
 
-TEST(usdImport, BinaryCrateIsRefused) {
+// Crate by its magic, whatever the extension; this one is only a bootstrap (usd_crate_test reads
+// real ones).
+TEST(usdImport, CorruptBinaryCrateIsRefused) {
     auto path = writeLayer("crate.usdc", std::string("PXR-USDC") + std::string(80, '\0'));
     try {
         importUsd(path);
         FAIL();
     } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("binary USD (crate) is not supported yet"), std::string::npos);
+        EXPECT_NE(std::string(e.what()).find("corrupt binary USD (crate) file"), std::string::npos) << e.what();
     }
     auto usd = writeLayer("crate.usd", std::string("PXR-USDC") + std::string(80, '\0'));
     EXPECT_THROW(importUsd(usd), InputError);

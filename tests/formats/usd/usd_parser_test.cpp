@@ -207,7 +207,7 @@ TEST(usdParser, ErrorMissingHeaderAndCrate) {
         parse(std::string("PXR-USDC") + std::string(80, '\0'));
         FAIL();
     } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("binary USD (crate) is not supported yet"), std::string::npos);
+        EXPECT_NE(std::string(e.what()).find("a binary USD (crate) file, not usda text"), std::string::npos);
     }
 }
 

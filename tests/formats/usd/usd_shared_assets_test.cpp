@@ -22,8 +22,6 @@ const std::map<std::string, std::string>& expectedFailures() {
         {"usd-wg/test_assets/foundation/stage_composition/references_prim/reference_prim_in_other_file.usda",
          "file_does_not_exist.usda"},
         {"usd-wg/test_assets/foundation/stage_composition/subLayer/sublayer_invalid.usda", "file_does_not_exist.usda"},
-        // The package's root layer is a binary crate.
-        {"tinyusdz/cube.usdz", "binary USD (crate) is not supported yet"},
     };
     return failures;
 }
@@ -44,7 +42,14 @@ TEST(usdSharedAssets, EveryTextLayerImports) {
     // is the whole collection, not each layer's directory.
     StageOptions options;
     options.assetRoot = root.string();
-    for (auto& entry : fs::recursive_directory_iterator(root)) {
+    for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator(); ++it) {
+        const auto& entry = *it;
+        // crate/ is the binary test material, with its own test (usd_crate_test: some of those
+        // files are corrupt on purpose, others reference files that were not copied).
+        if (entry.is_directory() && entry.path() == root / "crate") {
+            it.disable_recursion_pending();
+            continue;
+        }
         if (!entry.is_regular_file()) continue;
         std::string ext = entry.path().extension().string();
         if (ext != ".usda" && ext != ".usdz" && ext != ".usd") continue;
@@ -67,15 +72,16 @@ TEST(usdSharedAssets, EveryTextLayerImports) {
     EXPECT_EQ(failedAsExpected, static_cast<int>(expectedFailures().size()));
 }
 
-TEST(usdSharedAssets, CrateFilesAreRefused) {
+// tinyusdz's crate samples (written by OpenUSD) import: each is a cube.
+TEST(usdSharedAssets, TinyusdzCrateLayersImport) {
     HELIOGRAPH_REQUIRE_SHARED_ASSETS(assets);
-    fs::path file = assets / "usd" / "tinyusdz" / "texturedcube.usdc";
-    if (!fs::exists(file)) GTEST_SKIP() << "no tinyusdz crate sample";
-    try {
-        importUsd(file);
-        FAIL();
-    } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("binary USD (crate) is not supported yet"), std::string::npos);
+    for (const char* name : {"texturedcube.usdc", "translated-cube.usdc", "cube-previewsurface.usdc", "cube.usdz"}) {
+        fs::path file = assets / "usd" / "tinyusdz" / name;
+        if (!fs::exists(file)) continue;
+        scene::Scene s = importUsd(file);
+        ASSERT_EQ(s.meshes.size(), 1u) << name;
+        EXPECT_EQ(s.meshes[0].faceVertexCounts.size(), 6u) << name;
+        EXPECT_EQ(s.meshes[0].points.size(), 8u) << name;
     }
 }
 

@@ -119,14 +119,16 @@ TEST(usdUsdz, ImportsRootLayerWithReferencesAndTextures) {
     EXPECT_EQ(s.meshes[1].name, "/Root/Sub/Box");
 }
 
-TEST(usdUsdz, CrateRootIsRefused) {
+// A crate root is read as crate (usd_crate_test reads real ones); this one is only a bootstrap.
+TEST(usdUsdz, CorruptCrateRootIsRefused) {
     auto path = test::scratchDir() / "crate.usdz";
     std::ofstream(path, std::ios::binary) << storedZip({{"root.usdc", std::string("PXR-USDC") + std::string(80, '\0')}});
     try {
         importUsd(path);
         FAIL();
     } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("binary USD (crate) is not supported yet"), std::string::npos);
+        EXPECT_EQ(e.where().file, path.string() + "[root.usdc]");
+        EXPECT_NE(std::string(e.what()).find("corrupt binary USD (crate) file"), std::string::npos) << e.what();
     }
     // A crate behind a text extension is detected by its magic too.
     std::ofstream(path, std::ios::binary) << storedZip({{"root.usd", std::string("PXR-USDC") + std::string(80, '\0')}});

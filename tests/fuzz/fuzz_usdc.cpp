@@ -1,0 +1,37 @@
+// Binary USD (crate) layers: the file from memory through readCrate, then every value decoded (the
+// numeric arrays are lazy, so this is what reaches their decoders), then the layer as the root of
+// a stage (on a scratch copy) through composition and import. Seeded with the shared crate files.
+#include "formats/usd/crate.h"
+#include "formats/usd/import.h"
+#include "formats/usd/stage.h"
+#include "pipeline/core/error.h"
+#include "tests/formats/usd/layer_compare.h"
+#include "tests/fuzz/fuzz_support.h"
+
+namespace heliograph::fuzz {
+
+int usdc(const std::uint8_t* data, std::size_t size) {
+    const std::string_view bytes = asText(data, size);
+    try {
+        auto layer = usd::readCrate(usd::ownBytes(std::string(bytes)), "fuzz.usdc");
+        for (const auto& [path, spec] : layer->specs)
+            if (!path.isAbsolute()) __builtin_trap();  // every spec path the reader builds is absolute
+        test::resolveAllValues(*layer);
+    } catch (const InputError&) {
+        return 0;
+    }
+    try {
+        const auto path = writeScratch("fuzz.usdc", bytes);
+        usd::StageOptions options;
+        options.assetRoot = scratch().string();
+        auto stage = usd::Stage::open(path.string(), options);
+        scene::Scene s = usd::importStage(*stage);
+        refineSmallMeshes(s);
+    } catch (const InputError&) {
+    }
+    return 0;
+}
+
+}  // namespace heliograph::fuzz
+
+HELIOGRAPH_FUZZ_ENTRY(usdc)
