@@ -1,4 +1,5 @@
-// Every text layer and package under shared/assets/usd imports, except the documented failures.
+// Every layer (text or crate) and package under shared/assets/usd imports, except the documented
+// failures.
 #include "formats/usd/import.h"
 #include "formats/usd/stage.h"
 #include "pipeline/core/error.h"
@@ -22,6 +23,21 @@ const std::map<std::string, std::string>& expectedFailures() {
         {"usd-wg/test_assets/foundation/stage_composition/references_prim/reference_prim_in_other_file.usda",
          "file_does_not_exist.usda"},
         {"usd-wg/test_assets/foundation/stage_composition/subLayer/sublayer_invalid.usda", "file_does_not_exist.usda"},
+        // OpenUSD's crate test layers, copied flat without the layers beside them that they
+        // reference (usd_crate_test puts them back in their folders, where they import): each is
+        // refused naming the missing layer, as any missing layer is.
+        {"crate/openusd/usd__bin__usdchecker__testUsdChecker__bad__refAbc.usdc", "@./alembic.abc@"},
+        {"crate/openusd/usd__bin__usdchecker__testUsdChecker__clean__clean.usdc", "@./geom.usdc@"},
+        {"crate/openusd/usd__usd__testUsdCratePayloadConversionFromVersion07.testenv__crate07SinglePayload.usdc",
+         "@Payload.usda@"},
+        {"crate/openusd/usd__usd__testUsdCrateRelocates.testenv__root_no_relocates.usdc", "@model.usdc@"},
+        {"crate/openusd/usd__usd__testUsdCrateRelocates.testenv__root_with_relocates.usdc", "@model.usdc@"},
+        {"crate/openusd/usd__usdUtils__testUsdUtilsDependencies__computeAllDependencies__crate.usdc", "@./sub_a.usd@"},
+        {"crate/openusd/usd__usdUtils__testUsdUtilsDependencyExtractor__crate.usdc", "@./sub_a.usd@"},
+        // Corrupt on purpose (OpenUSD's testUsdReadOutOfBounds): refused before anything is read
+        // past its end.
+        {"crate/openusd/usd__usd__testUsdReadOutOfBounds__corrupt.usd",
+         "corrupt binary USD (crate) file: TOKENS (61000 bytes at byte 128) runs past the end of the file (606 bytes)"},
     };
     return failures;
 }
@@ -42,17 +58,11 @@ TEST(usdSharedAssets, EveryTextLayerImports) {
     // is the whole collection, not each layer's directory.
     StageOptions options;
     options.assetRoot = root.string();
-    for (auto it = fs::recursive_directory_iterator(root); it != fs::recursive_directory_iterator(); ++it) {
-        const auto& entry = *it;
-        // crate/ is the binary test material, with its own test (usd_crate_test: some of those
-        // files are corrupt on purpose, others reference files that were not copied).
-        if (entry.is_directory() && entry.path() == root / "crate") {
-            it.disable_recursion_pending();
-            continue;
-        }
+    for (auto& entry : fs::recursive_directory_iterator(root)) {
         if (!entry.is_regular_file()) continue;
+        // Text or crate is decided by the first bytes, not the extension; .usdc is always crate.
         std::string ext = entry.path().extension().string();
-        if (ext != ".usda" && ext != ".usdz" && ext != ".usd") continue;
+        if (ext != ".usda" && ext != ".usdz" && ext != ".usd" && ext != ".usdc") continue;
         std::string rel = fs::relative(entry.path(), root).generic_string();
         auto expected = expectedFailures().find(rel);
         try {
@@ -60,6 +70,9 @@ TEST(usdSharedAssets, EveryTextLayerImports) {
             EXPECT_EQ(expected, expectedFailures().end()) << rel << " was expected to fail";
             ++imported;
         } catch (const InputError& e) {
+            // A located, one-line reason (the CLI prints it as the whole error).
+            EXPECT_FALSE(e.where().file.empty()) << rel << ": " << e.what();
+            EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << rel << ": " << e.what();
             if (expected == expectedFailures().end()) {
                 ADD_FAILURE() << rel << ": " << e.what();
             } else {
