@@ -5,13 +5,14 @@
 
 #include "pipeline/cli/commands.h"
 #include "pipeline/core/error.h"
+#include "pipeline/core/version.h"
 
 int main(int argc, char** argv) {
     CLI::App app{
         "heliograph: bakes image-based lighting from HDR environments and renders PBR turntables of "
         "USD and glTF scenes on Vulkan (lavapipe by default)."};
     app.require_subcommand(1);
-    app.set_version_flag("--version", "heliograph 0.1.0");
+    app.set_version_flag("--version", std::string("heliograph ") + heliograph::kVersion);
     // A usage mistake is bad input like any other: one line, naming the option, exit status 2
     // (CLI11's default adds a second "Run with --help" line).
     app.failure_message([](const CLI::App*, const CLI::Error& e) {

@@ -5,4 +5,4 @@ add_library(heliograph_engine STATIC stage_key.cpp file_lock.cpp artifact_cache.
             executor.cpp progress.cpp gpu_context.cpp)
 target_include_directories(heliograph_engine PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(heliograph_engine PUBLIC heliograph_core heliograph_gpu heliograph_shaders
-                      nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
+                      nlohmann_json::nlohmann_json glm::glm fmt::fmt Threads::Threads)

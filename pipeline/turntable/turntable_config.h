@@ -40,6 +40,7 @@ struct TurntableConfig {
     std::string complexity = "medium";
     double fps = 24.0;
     std::string keyLight = "auto";
+    bool shadows = true;  // a shadow map where a distant or key light casts one
     EnvironmentSpec environment;  // the directory default
     bake::BakeSettings bake;
     render::RenderSettings render;

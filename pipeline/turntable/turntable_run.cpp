@@ -1,13 +1,16 @@
 #include "pipeline/turntable/turntable_run.h"
 
 #include "pipeline/core/error.h"
+#include "pipeline/core/version.h"
 #include "pipeline/engine/executor.h"
 #include "pipeline/turntable/discovery.h"
+#include "pipeline/turntable/scene_plan.h"
 #include "pipeline/turntable/turntable_config.h"
 #include "stages/bake/lut_cache.h"
 #include "stages/bake/sky_params.h"
 #include "stages/environment/environment_stages.h"
 #include "stages/import/import_stage.h"
+#include "stages/import/scene_facts.h"
 #include "stages/publish/publish_stage.h"
 #include "stages/publish/run_report.h"
 #include "stages/render/render_scene_stage.h"
@@ -39,8 +42,8 @@ struct SceneWork {
     DiscoveredScene found;
     std::string sceneHash;
     NodeId import = 0;
-    json facts;               // null when the import failed
-    std::string importError;  // set when facts is null
+    std::optional<import::SceneFacts> facts;  // empty when the import failed
+    std::string importError;                  // set when facts is empty
     bool importInputError = false;
     EnvironmentSpec env;
     std::string envName;  // "studio.hdr", "SkyLight", "" = constant ambient
@@ -55,44 +58,6 @@ std::string envIdentity(const EnvironmentSpec& e, const std::string& hash) {
     if (e.kind == EnvironmentSpec::Kind::File) return "file:" + hash;
     if (e.kind == EnvironmentSpec::Kind::Sky) return "sky:" + e.sky;
     return "";
-}
-
-// The environment a scene is lit by: --env > DomeLight > heliograph.json > constant ambient.
-EnvironmentSpec resolveEnvironment(const TurntableOptions& o, const TurntableConfig& c, const json& facts,
-                                   const fs::path& scenePath) {
-    EnvironmentSpec e;
-    if (!o.env.empty()) {
-        e.kind = EnvironmentSpec::Kind::File;
-        e.file = fs::absolute(o.env).lexically_normal();
-        e.origin = "--env";
-        return e;
-    }
-    const json& dome = facts["dome"];
-    if (dome.is_object()) {
-        const float scale = dome.value("intensity", 1.0f) * std::exp2(dome.value("exposure", 0.0f));
-        auto col = dome["color"];
-        glm::vec3 color{col[0].get<float>(), col[1].get<float>(), col[2].get<float>()};
-        std::string name = dome.value("name", "");
-        if (dome.value("file", "").empty()) {
-            // A dome of one colour is a constant ambient of that colour.
-            e.kind = EnvironmentSpec::Kind::None;
-            e.color = color * scale;
-            e.origin = "DomeLight <" + name + "> without a texture";
-            return e;
-        }
-        e.kind = EnvironmentSpec::Kind::File;
-        e.file = fs::path(dome["file"].get<std::string>());
-        if (!fs::exists(e.file))
-            throw InputError(scenePath.string(), "DomeLight <" + name + "> names " + e.file.string() + ", which does not exist");
-        e.intensity = scale;
-        e.color = color;
-        for (int i = 0; i < 9; ++i) e.rotation[i] = dome["rotation"][i].get<double>();
-        e.origin = "DomeLight <" + name + ">";
-        return e;
-    }
-    if (c.environment.kind != EnvironmentSpec::Kind::None) return c.environment;
-    e.origin = "no DomeLight, no --env, no default in heliograph.json";
-    return e;
 }
 
 std::string relativeTo(const fs::path& target, const fs::path& base) {
@@ -156,7 +121,7 @@ TurntableResult runTurntables(const TurntableOptions& o) {
     engine::Executor ex(graph, cache, gpu, eo);
     engine::Executor::parallelFor(work.size(), eo.jobs, [&](std::size_t i) {
         try {
-            work[i].facts = ex.summary(work[i].import);
+            work[i].facts = import::factsFromSummary(ex.summary(work[i].import));
         } catch (const InputError& e) {
             work[i].importError = e.what();
             work[i].importInputError = true;
@@ -166,11 +131,17 @@ TurntableResult runTurntables(const TurntableOptions& o) {
     });
 
     // Phase 2a: environments, and which of them some consumer reads the irradiance of.
+    EnvironmentSpec commandLine;
+    if (!o.env.empty()) {
+        commandLine.kind = EnvironmentSpec::Kind::File;
+        commandLine.file = fs::absolute(o.env).lexically_normal();
+        commandLine.origin = "--env";
+    }
     std::map<std::string, bool> irradianceWanted;
     for (auto& w : work) {
-        if (w.facts.is_null()) continue;
+        if (!w.facts) continue;
         try {
-            w.env = resolveEnvironment(o, config, w.facts, w.found.path);
+            w.env = resolveEnvironment(commandLine, config.environment, *w.facts, w.found.path);
             if (w.env.kind == EnvironmentSpec::Kind::File) {
                 w.envSourceHash = index.hash(w.env.file);
                 w.envName = w.env.file.filename().string();
@@ -179,7 +150,7 @@ TurntableResult runTurntables(const TurntableOptions& o) {
                 w.envName = "SkyLight";
             }
             bool& want = irradianceWanted[envIdentity(w.env, w.envSourceHash)];
-            want = want || w.facts["needs"].value("irradiance", true);
+            want = want || w.facts->needs.irradiance;
         } catch (const InputError& e) {
             w.planError = e.what();
         }
@@ -192,22 +163,21 @@ TurntableResult runTurntables(const TurntableOptions& o) {
         leftOut.push_back({std::move(stage), std::move(labels), std::move(reason)});
     };
     for (auto& w : work) {
-        if (w.facts.is_null() || !w.planError.empty()) continue;
+        if (!w.facts || !w.planError.empty()) continue;
         const std::string& stem = w.found.stem;
-        const json& needs = w.facts["needs"];
+        const import::SceneFacts& facts = *w.facts;
         const engine::NodeLabels mine{{"scene", {stem}}};
         const engine::NodeLabels mineLit{{"scene", {stem}}, {"environment", {w.envName}}};
-        const bool hasEnv = w.env.kind != EnvironmentSpec::Kind::None;
-        if (hasEnv) {
+        const ScenePlan plan =
+            planScene(facts, w.env, w.envName, config, irradianceWanted[envIdentity(w.env, w.envSourceHash)]);
+        for (const auto& l : plan.leftOut)
+            leaveOut(workName(l.work), l.work == Work::IrradiancePass ? mineLit : mine, l.reason);
+        if (plan.bake) {
             bake::BakeSettings bs = config.bake;
-            const std::string id = envIdentity(w.env, w.envSourceHash);
-            if (!irradianceWanted[id]) {
+            if (!plan.irradiance) {
                 // No consumer reads it; the Baker has no switch to skip the pass, so it runs at 1x1.
                 bs.irradianceSize = 1;
                 bs.irradianceSourceSize = 8;
-                leaveOut("IrradiancePass", mineLit,
-                               "every material is fully metallic (in every scene lit by " + w.envName +
-                                   "): the irradiance cube is reduced to 1x1 and never read");
             }
             std::shared_ptr<engine::Stage> bakeStage;
             if (w.env.kind == EnvironmentSpec::Kind::File)
@@ -218,47 +188,28 @@ TurntableResult runTurntables(const TurntableOptions& o) {
             w.lut = graph.add(std::make_shared<environment::BrdfLutStage>(config.bake), {}, mine);
             w.probe = graph.add(std::make_shared<environment::LightProbeStage>(w.env.intensity), {w.bake, w.lut},
                                 mineLit);
-        } else {
-            leaveOut("Bake", mine,
-                           "constant ambient (" + w.env.origin + "): no LoadEnvironment, SkyLight, BrdfLut or "
-                           "LightProbe");
         }
 
         // The scene pin: refined when some mesh subdivides.
-        const bool normalMaps = needs.value("normal_maps", false);
         NodeId scenePin = w.import;
-        if (!w.facts["subdivide"].empty()) {
-            scenePin = graph.add(std::make_shared<subdivide::SubdivideStage>(level, normalMaps), {w.import}, mine);
-        } else {
-            leaveOut("Subdivide", mine, "no mesh subdivides (every mesh has scheme none): OpenSubdiv is not run");
-        }
-        if (!normalMaps) leaveOut("Tangents", mine, "no material has a normal map: no tangents are computed");
-        if (!needs.value("textures", false))
-            leaveOut("DecodeTextures", mine, "no material references a texture: nothing is decoded");
+        if (plan.subdivide)
+            scenePin = graph.add(std::make_shared<subdivide::SubdivideStage>(level, plan.tangents), {w.import}, mine);
 
         render::RenderSettings rs = config.render;
         rs.width = config.width;
         rs.height = config.height;
         rs.frames = config.frames;
         rs.complexity = 0;  // Subdivide already refined; the renderer only triangulates
-        const bool sceneLights = needs.value("direct_lights", false);
-        rs.keyLight = config.keyLight == "on" || (config.keyLight == "auto" && !hasEnv && !sceneLights);
-        const bool shadow = needs.value("shadow_pass", false) || rs.keyLight;
-        rs.shadows = shadow;
-        if (!shadow)
-            leaveOut("ShadowPass", mine,
-                           sceneLights ? "no distant light to cast a shadow map"
-                                       : "no direct light (the scene has none and the key light is off: it is lit by " +
-                                             w.envName + ")");
-        if (hasEnv) {
+        rs.keyLight = plan.keyLight;
+        rs.shadows = plan.shadowPass;
+        if (plan.bake) {
             rs.environmentRotation = rotationMatrix(w.env.rotation);
             rs.environmentTint = w.env.color;
         } else if (w.env.color != glm::vec3(1.0f)) {
             rs.ambient = w.env.color;
         }
         std::vector<std::pair<std::string, std::string>> textures;
-        for (const auto& t : w.facts["textures"]) {
-            std::string p = t.get<std::string>();
+        for (const auto& p : facts.textures) {
             std::error_code ec;
             textures.emplace_back(p, fs::is_regular_file(p, ec) ? index.hash(p) : "missing");
         }
@@ -312,7 +263,7 @@ TurntableResult runTurntables(const TurntableOptions& o) {
             auto r = ex.record(w.publish);
             if (r.status == engine::Status::Failed) error = r.error, input = r.inputError;
         }
-        if (w.env.kind != EnvironmentSpec::Kind::None || !w.facts.is_null()) {
+        if (w.env.kind != EnvironmentSpec::Kind::None || w.facts) {
             s["environment"] = w.envName.empty() ? "constant ambient" : w.envName;
             s["environment_origin"] = w.env.origin;
         }
@@ -337,7 +288,7 @@ TurntableResult runTurntables(const TurntableOptions& o) {
     for (const auto& st : stages) ++counts[st["status"].get<std::string>()];
 
     json report = {
-        {"heliograph", "0.1.0"},
+        {"heliograph", kVersion},
         {"command", o.plan ? "plan" : "run"},
         {"dir", o.dir.string()},
         {"out", o.out.string()},
@@ -368,60 +319,6 @@ TurntableResult runTurntables(const TurntableOptions& o) {
     result.report = std::move(report);
     result.exitStatus = failed == 0 ? 0 : allInput ? 2 : 1;
     return result;
-}
-
-namespace {
-std::string who(const json& st) {
-    std::string w = st.value("environment", "");
-    std::string sc = st.value("scene", "");
-    if (st.contains("scenes")) sc = fmt::format("{} scenes", st["scenes"].size());
-    if (!w.empty() && !sc.empty()) return w + " (" + sc + ")";
-    return w.empty() ? sc : w;
-}
-}  // namespace
-
-std::string formatPlan(const json& r) {
-    std::string out;
-    out += fmt::format("scenes in {} ({}):\n", r.value("dir", ""), r["scenes"].size());
-    for (const auto& s : r["scenes"]) {
-        out += fmt::format("  {:<20} {}  environment: {}", s.value("stem", ""), s.value("file", ""),
-                           s.value("environment", "-"));
-        if (s.contains("environment_origin")) out += " (" + s["environment_origin"].get<std::string>() + ")";
-        if (s.contains("error")) out += "\n      error: " + s["error"].get<std::string>();
-        out += "\n";
-    }
-    if (!r["not_scenes"].empty()) {
-        out += "not scenes:\n";
-        for (const auto& n : r["not_scenes"]) out += fmt::format("  {}: {}\n", n.value("file", ""), n.value("reason", ""));
-    }
-    out += "stages:\n";
-    for (const auto& st : r["stages"]) {
-        std::string status = st.value("status", "");
-        if (status == "left-out") continue;
-        if (status == "ran") status = "run";
-        out += fmt::format("  {:<7} {:<16} {:<28} {}\n", status, st.value("stage", ""), who(st), st.value("reason", ""));
-    }
-    out += "left out:\n";
-    for (const auto& st : r["stages"])
-        if (st.value("status", "") == "left-out")
-            out += fmt::format("  {:<16} {:<28} {}\n", st.value("stage", ""), who(st), st.value("reason", ""));
-    return out;
-}
-
-std::string formatSummary(const json& r) {
-    std::string out;
-    const json& s = r["summary"];
-    for (const auto& sc : r["scenes"]) {
-        if (sc.value("status", "") == "failed")
-            out += fmt::format("  FAILED {}: {}\n", sc.value("stem", ""), sc.value("error", ""));
-        else
-            out += fmt::format("  ok     {:<20} -> {}\n", sc.value("stem", ""), sc.value("output", ""));
-    }
-    out += fmt::format("{} scenes ({} ok, {} failed); stages: {} ran, {} cached, {} left out, {} failed; {:.2f} s{}\n",
-                       s.value("scenes", 0), s.value("scenes_ok", 0), s.value("scenes_failed", 0), s.value("ran", 0),
-                       s.value("cached", 0), s.value("left_out", 0), s.value("failed", 0), r.value("wall_seconds", 0.0),
-                       r.value("gpu_device_created", false) ? "" : " (no GPU device created)");
-    return out;
 }
 
 }  // namespace heliograph::turntable

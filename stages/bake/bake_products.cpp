@@ -10,6 +10,7 @@
 #include "formats/ktx2/vk_format.h"
 #include "pipeline/core/atomic_file.h"
 #include "pipeline/core/hash.h"
+#include "pipeline/core/version.h"
 #include "stages/bake/host_cube.h"
 
 namespace heliograph::bake {
@@ -173,7 +174,7 @@ json writeBakeProducts(const fs::path& outDir, const Baker& baker, const BakeRes
 
     const auto& info = baker.device().info();
     json manifest = {
-        {"heliograph", "0.1.0"},
+        {"heliograph", kVersion},
         {"kind", "environment"},
         {"source", src},
         {"parameters", settingsJson(settings, result.plan)},

@@ -3,7 +3,9 @@
 #include "formats/image/latlong_loader.h"
 #include "formats/ktx2/ktx2_reader.h"
 #include "stages/bake/bake_products.h"
+#include "pipeline/engine/field_json.h"
 #include "stages/bake/baker.h"
+#include "stages/environment/bake_settings_fields.h"
 #include "stages/environment/environment_artifact.h"
 
 #include <fmt/format.h>
@@ -28,43 +30,18 @@ const char* lutMethodName(bake::LutMethod m) { return m == bake::LutMethod::Quad
 // (over-invalidating on an unrelated bake shader change is the safe side).
 void addBakeSpirv(engine::KeyBuilder& key) { key.addSpirvPrefix("bake/"); }
 
-constexpr std::size_t SIZEOF_BAKE_SETTINGS_CHECKED = 120;  // x86-64 libstdc++
-// A new BakeSettings field must be added to describeBakeSettings (or knowingly left out, like
-// the LUT's and intensity): this fails to compile until someone looks.
-static_assert(sizeof(bake::BakeSettings) == SIZEOF_BAKE_SETTINGS_CHECKED,
-              "BakeSettings changed: update describeBakeSettings, then SIZEOF_BAKE_SETTINGS_CHECKED");
 }  // namespace
 
 void describeBakeSettings(engine::KeyBuilder& key, const bake::BakeSettings& s) {
-    key.add("cube_size", s.cubeSize)
-        .add("irradiance_size", s.irradianceSize)
-        .add("irradiance_samples", s.irradianceSamples)
-        .add("irradiance_method", int(s.irradianceMethod))
-        .add("irradiance_source_size", s.irradianceSourceSize)
-        .add("prefilter_samples", s.prefilterSamples)
-        .add("prefilter_method", int(s.prefilterMethod))
-        .add("max_exact_source_size", s.maxExactSourceSize)
-        .add("max_exact_output_size", s.maxExactOutputSize)
-        .add("max_light_texels", s.maxLightTexels)
-        .add("light_source_size", s.lightSourceSize)
-        .add("light_threshold", double(s.lightThreshold))
-        .add("equirect_subsamples", s.equirectSubsamples)
-        .add("mips", s.mips)
-        .add("filtered_importance_sampling", s.filteredImportanceSampling)
-        .add("rotate_per_texel", s.rotatePerTexel)
-        .add("lobe_texels", double(s.lobeTexels))
-        .add("rotate_degrees", double(s.rotateDegrees))
-        .add("format", kEnvironmentFormat);
+    fieldlist::addToKey(key, s, [](bake::SettingKey k) { return k == bake::SettingKey::Environment; });
+    key.add("format", kEnvironmentFormat);
 }
 
 // --- BrdfLut ----------------------------------------------------------------------------------
 
 void BrdfLutStage::describe(engine::KeyBuilder& key) const {
-    key.add("lut_size", s_.lutSize)
-        .add("lut_samples", s_.lutSamples)
-        .add("lut_method", lutMethodName(s_.lutMethod))
-        .addSpirv("bake/brdf_lut.comp")
-        .add("format", kLutFormat);
+    fieldlist::addToKey(key, s_, [](bake::SettingKey k) { return k == bake::SettingKey::Lut; });
+    key.addSpirv("bake/brdf_lut.comp").add("format", kLutFormat);
 }
 
 Value BrdfLutStage::run(const engine::Inputs&, engine::StageContext& ctx) const {

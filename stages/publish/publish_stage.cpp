@@ -2,6 +2,7 @@
 
 #include "pipeline/core/atomic_file.h"
 #include "pipeline/core/hash.h"
+#include "pipeline/engine/field_json.h"
 #include "stages/publish/layers.h"
 
 #include <fmt/format.h>
@@ -15,24 +16,9 @@ using nlohmann::json;
 namespace {
 constexpr const char* kMarker = "publish.json";
 
-std::string vec3Text(const glm::vec3& v) { return fmt::format("{:.9g},{:.9g},{:.9g}", v.x, v.y, v.z); }
 }  // namespace
 
-void PublishStage::describe(engine::KeyBuilder& key) const {
-    key.add("stem", p_.stem)
-        .add("asset_path", p_.assetPath)
-        .add("scene_hash", p_.sceneHash)
-        .add("frames", p_.frames)
-        .add("fps", p_.framesPerSecond)
-        .add("environment", p_.environment)
-        .add("source_hash", p_.sourceHash)
-        .add("intensity", double(p_.intensity))
-        .add("color", vec3Text(p_.color))
-        .add("ambient", vec3Text(p_.ambient));
-    std::string rot;
-    for (double r : p_.rotation) rot += fmt::format("{:.17g},", r);
-    key.add("rotation", rot);
-}
+void PublishStage::describe(engine::KeyBuilder& key) const { fieldlist::addToKey(key, p_); }
 
 bool PublishStage::upToDate(const std::string& key) const {
     std::ifstream in(sceneDir() / kMarker);

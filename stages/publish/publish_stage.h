@@ -7,6 +7,7 @@
 // always a whole publish. upToDate(key) reads publish.json: a no-op run publishes nothing.
 #pragma once
 
+#include "pipeline/core/fields.h"
 #include "pipeline/engine/stage.h"
 
 #include <glm/glm.hpp>
@@ -32,6 +33,23 @@ struct PublishParams {
     std::array<double, 9> rotation{1, 0, 0, 0, 1, 0, 0, 0, 1};
     glm::vec3 ambient{0.03f};
 };
+
+// NotKeyed: where the scene is published is not what is published.
+template <typename V>
+void fields(V& v, PublishParams& p) {
+    v("out_dir", p.outDir, fieldlist::NotKeyed{});
+    v("stem", p.stem);
+    v("asset_path", p.assetPath);
+    v("scene_hash", p.sceneHash);
+    v("frames", p.frames);
+    v("fps", p.framesPerSecond);
+    v("environment", p.environment);
+    v("source_hash", p.sourceHash);
+    v("intensity", p.intensity);
+    v("color", p.color);
+    v("rotation", p.rotation);
+    v("ambient", p.ambient);
+}
 
 class PublishStage final : public engine::Stage {
 public:

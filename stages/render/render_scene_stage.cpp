@@ -1,6 +1,8 @@
 #include "stages/render/render_scene_stage.h"
 
 #include "formats/image/image_writers.h"
+#include "pipeline/engine/field_json.h"
+#include "stages/render/render_fields.h"
 #include "stages/render/view_setup.h"
 
 #include <fmt/format.h>
@@ -18,51 +20,8 @@ constexpr int kRenderFormat = 1;  // frames/*.png + contact_sheet.png + render.j
 
 json vec3(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
 
-// Every RenderSettings field is part of RenderScene's key: this fails to compile when the
-// renderer adds one, until settingsJson names it.
-constexpr std::size_t kRenderSettingsSizeChecked = 160;  // x86-64 libstdc++
-static_assert(sizeof(RenderSettings) == kRenderSettingsSizeChecked,
-              "RenderSettings changed: add the new field to settingsJson, then update the size");
-
-json settingsJson(const RenderSettings& s) {
-    return {{"width", s.width},
-            {"height", s.height},
-            {"frames", s.frames},
-            {"camera", s.camera},
-            {"spin", int(s.spin)},
-            {"background", int(s.background)},
-            {"background_color", vec3(s.backgroundColor)},
-            {"tonemap", int(s.tonemap)},
-            {"exposure", s.exposure},
-            {"msaa", s.msaa},
-            {"complexity", s.complexity},
-            {"key_light", s.keyLight},
-            {"shadows", s.shadows},
-            {"ambient", vec3(s.ambient)},
-            {"key_light_intensity", s.keyLightIntensity},
-            {"environment_rotation",
-             {s.environmentRotation[0][0], s.environmentRotation[0][1], s.environmentRotation[0][2],
-              s.environmentRotation[1][0], s.environmentRotation[1][1], s.environmentRotation[1][2],
-              s.environmentRotation[2][0], s.environmentRotation[2][1], s.environmentRotation[2][2]}},
-            {"environment_tint", vec3(s.environmentTint)},
-            {"shadow_map_size", s.shadowMapSize},
-            {"energy_compensation", s.energyCompensation},
-            {"coarse_shadow_casters", s.coarseShadowCasters},
-            {"visibility_buffer", s.visibilityBuffer}};
-}
-
-json needsJson(const RenderPlan& p) {
-    return {{"textures", p.textures},
-            {"normal_maps", p.normalMaps},
-            {"direct_lights", p.directLights},
-            {"shadow_pass", p.shadowPass},
-            {"irradiance", p.irradiance},
-            {"prefiltered", p.prefiltered},
-            {"environment_background", p.environmentBackground},
-            {"blending", p.blending},
-            {"meshes", p.meshes},
-            {"draws", p.draws}};
-}
+// RenderScene's key and render.json's "settings": every RenderSettings field, from its one list.
+json settingsJson(const RenderSettings& s) { return fieldlist::toJson(s); }
 }  // namespace
 
 std::string frameFileName(std::uint32_t index) { return fmt::format("frames/frame_{:04d}.png", index); }
@@ -105,7 +64,7 @@ Value RenderSceneStage::run(const engine::Inputs& in, engine::StageContext& ctx)
         for (int r = 0; r < 4; ++r) eyeToWorld.push_back(camera.eyeToWorld[c][r]);  // column-major
     out.info = {{"settings", settingsJson(s_)},
                 {"environment", env != nullptr},
-                {"needs", needsJson(needs(*scene, s_))},
+                {"needs", fieldlist::toJson(needs(*scene, s_))},
                 {"camera",
                  {{"eye_to_world_column_major", eyeToWorld},
                   {"vertical_fov", camera.verticalFov},
