@@ -17,6 +17,7 @@ add_library(heliograph_usd STATIC
   crate_arrays.cpp
   crate_values.cpp
   crate_layer.cpp
+  layer_assets.cpp
   asset_resolver.cpp
   stage.cpp
   xform.cpp

@@ -73,16 +73,28 @@ Value payloadListOp(Value v) {
     return std::shared_ptr<const ListOp>(std::move(op));
 }
 
+// A child list's names are path elements: composition appends them to paths, so each must be one
+// element (what the usda grammar allows for prim and property names).
+std::vector<std::string> checkedNames(std::vector<std::string> names, const char* field, const SdfPath& at,
+                                      bool property) {
+    const char* forbidden = property ? "/{}[]<>" : "/.{}[]<>";
+    for (const auto& n : names)
+        if (n.empty() || n.find_first_of(forbidden) != std::string::npos)
+            crateCorrupt(fmt::format("invalid name '{}' in {} of <{}>", n, field, at.str()));
+    return names;
+}
+
 struct LayerBuilder {
     const CrateFile& file;
     CrateValueReader values;
     Layer& layer;
 
-    void field(Spec& spec, const std::string& name, std::uint64_t rep) {
-        if (name == "primChildren") return void(spec.primChildren = values.names(rep));
-        if (name == "properties") return void(spec.properties = values.names(rep));
-        if (name == "variantSetChildren") return void(spec.variantSetChildren = values.names(rep));
-        if (name == "variantChildren") return void(spec.variantChildren = values.names(rep));
+    void field(const SdfPath& path, Spec& spec, const std::string& name, std::uint64_t rep) {
+        auto names = [&](bool property) { return checkedNames(values.names(rep), name.c_str(), path, property); };
+        if (name == "primChildren") return void(spec.primChildren = names(false));
+        if (name == "properties") return void(spec.properties = names(true));
+        if (name == "variantSetChildren") return void(spec.variantSetChildren = names(false));
+        if (name == "variantChildren") return void(spec.variantChildren = names(false));
         // Sdf's lists of relationship-target and connection specs: the layer model has none.
         if (name == "targetChildren" || name == "connectionChildren") return;
         Value v = values.decode(rep);
@@ -129,7 +141,7 @@ struct LayerBuilder {
         spec.specType = *type;
         for (std::size_t i = s.fieldSet; file.fieldSets[i] != kFieldSetEnd; ++i) {
             const CrateField& f = file.fields[file.fieldSets[i]];
-            field(spec, file.tokens[f.token], f.rep);
+            field(at.path, spec, file.tokens[f.token], f.rep);
         }
     }
 };

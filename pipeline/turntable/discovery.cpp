@@ -1,13 +1,13 @@
 #include "pipeline/turntable/discovery.h"
 
 #include "pipeline/core/error.h"
+#include "pipeline/turntable/asset_scan.h"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <set>
 #include <sstream>
 
@@ -66,21 +66,16 @@ std::vector<std::string> assetPathsCached(const fs::path& file, engine::FileInde
 
 bool isSceneExtension(const fs::path& p) {
     std::string e = lower(p.extension().string());
-    return e == ".usda" || e == ".usd" || e == ".usdz" || e == ".gltf" || e == ".glb";
+    return e == ".usda" || e == ".usd" || e == ".usdc" || e == ".usdz" || e == ".gltf" || e == ".glb";
 }
 
 std::vector<std::string> scanAssetPaths(const fs::path& file) {
     std::vector<std::string> out;
     std::string e = lower(file.extension().string());
+    // Crate layers (by their first bytes, whatever the extension), packages and .glb files.
+    if (auto binary = binaryAssetPaths(file)) return *binary;
     if (isTextLayer(file)) {
-        // @path@ (and @@@path@@@); comments and strings are not parsed: a spurious @x@ in a
-        // comment can only make a file look referenced, and only if x exists.
-        std::string text = readText(file);
-        static const std::regex asset(R"(@@@([^@]*)@@@|@([^@\n]+)@)");
-        for (auto it = std::sregex_iterator(text.begin(), text.end(), asset); it != std::sregex_iterator(); ++it) {
-            std::string p = (*it)[1].matched ? (*it)[1].str() : (*it)[2].str();
-            if (!p.empty()) out.push_back(p);
-        }
+        out = textAssetPaths(readText(file));
     } else if (e == ".gltf") {
         json j = json::parse(readText(file), nullptr, false);
         if (j.is_object())

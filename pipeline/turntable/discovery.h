@@ -1,8 +1,9 @@
-// Scene discovery: every .usda/.usd/.usdz/.gltf/.glb under a directory that no other layer in
-// the directory references, sublayers or payloads is a scene; a referenced cage or a lighting
+// Scene discovery: every .usda/.usd/.usdc/.usdz/.gltf/.glb under a directory that no other layer
+// in the directory references, sublayers or payloads is a scene; a referenced cage or a lighting
 // sublayer is not. Discovery is a light scan, not composition: the asset paths (@...@) of each
-// text layer and the buffer/image URIs of each .gltf, kept in the file index so an unchanged
-// file is not even read. The same scan gives each scene's layer closure for the Import key.
+// text layer, the asset-valued fields of each crate layer, what a .usdz's layers name outside it
+// and the buffer/image URIs of each .gltf and .glb (asset_scan.h), kept in the file index so an
+// unchanged file is not even read. The same scan gives each scene's layer closure for the Import key.
 #pragma once
 
 #include "pipeline/engine/file_index.h"
@@ -39,7 +40,7 @@ bool isSceneExtension(const std::filesystem::path& p);
 Discovery discoverScenes(const std::filesystem::path& dir, engine::FileIndex& index,
                          const std::filesystem::path& skip = {});
 
-// The asset paths a text layer or glTF file names, as written (the light scan).
+// The asset paths a layer, package or glTF file names, as written (the light scan).
 std::vector<std::string> scanAssetPaths(const std::filesystem::path& file);
 
 }  // namespace heliograph::turntable

@@ -30,7 +30,7 @@ constexpr std::uint64_t kHuge = 1ull << 62;
 
 // Value type numbers (OU crateDataTypes.h).
 enum : int { Int = 3, String = 10, Token = 11, Vec3f = 24, Dictionary = 31, PathListOp = 34, ReferenceListOp = 35,
-             TimeSamples = 46, DoubleVector = 48, Spline = 59 };
+             TokenVector = 41, TimeSamples = 46, DoubleVector = 48, Spline = 59 };
 
 int repType(std::uint64_t rep) { return static_cast<int>(rep >> 48 & 0xff); }
 bool repArray(std::uint64_t rep) { return rep >> 63; }
@@ -202,6 +202,18 @@ private:
             const auto at = c.append(std::string(1, '\3') + bytesOf(std::uint64_t{1}) + bytesOf(std::uint32_t{99999}));
             rep = valueRep(PathListOp, at);
         }, "path index 99999", false);
+        // A child list naming a prim "0/TextureTransformTest Arrow....png" (a token the file has, an
+        // asset path): composition would append it to a path.
+        edit("ChildNameIsNotAnElement", [](CrateImage& c) {
+            const std::vector<std::string> tokens = readTokens(c);
+            std::uint32_t slashed = 0;
+            while (slashed < tokens.size() && tokens[slashed].find('/') == std::string::npos) ++slashed;
+            const auto at = c.append(bytesOf(std::uint64_t{1}) + bytesOf(slashed));
+            CrateFields fields = readFields(c);
+            for (auto& rep : fields.reps)
+                if (repType(rep) == TokenVector && !repArray(rep)) rep = valueRep(TokenVector, at);
+            writeFields(c, fields);
+        }, "invalid name");
         patch("ReferenceCustomDataOverflows", [](CrateImage& c, std::uint64_t& rep) {
             const auto at = c.append(std::string(1, '\3') + bytesOf(std::uint64_t{1}) + bytesOf(std::uint32_t{0}) +
                                      bytesOf(std::uint32_t{0}) + bytesOf(0.0) + bytesOf(1.0) + bytesOf(kHuge));

@@ -98,6 +98,22 @@ CrateFields readFields(CrateImage& image) {
     return f;
 }
 
+std::vector<std::string> readTokens(CrateImage& image) {
+    const auto& s = image.section("TOKENS");
+    const auto count = image.get<std::uint64_t>(s.start);
+    const auto size = image.get<std::uint64_t>(s.start + 8);
+    const auto compressed = image.get<std::uint64_t>(s.start + 16);
+    const char* framed = image.bytes.data() + s.start + 24;
+    if (framed[0] != 0) throw std::runtime_error("TOKENS are not one LZ4 chunk");
+    std::string chars(size, '\0');
+    const int n = LZ4_decompress_safe(framed + 1, chars.data(), static_cast<int>(compressed - 1), static_cast<int>(size));
+    if (n != static_cast<int>(size)) throw std::runtime_error("TOKENS did not decompress");
+    std::vector<std::string> tokens;
+    for (std::size_t p = 0; tokens.size() < count && p < chars.size(); p = chars.find('\0', p) + 1)
+        tokens.emplace_back(chars.c_str() + p);
+    return tokens;
+}
+
 void writeFields(CrateImage& image, const CrateFields& fields) {
     const std::string framed =
         lz4Frame(std::string_view(reinterpret_cast<const char*>(fields.reps.data()), fields.reps.size() * 8));

@@ -61,4 +61,7 @@ struct CrateFields {
 CrateFields readFields(CrateImage& image);
 void writeFields(CrateImage& image, const CrateFields& fields);
 
+// Crate 0.8's TOKENS, decompressed.
+std::vector<std::string> readTokens(CrateImage& image);
+
 }  // namespace heliograph::robustness

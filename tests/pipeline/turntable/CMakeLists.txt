@@ -8,3 +8,7 @@ heliograph_test(heliograph_field_lists_tests
   SOURCES field_lists_test.cpp
   LIBS heliograph_import_stage heliograph_publish heliograph_render heliograph_bake heliograph_engine
   LABELS unit)
+heliograph_test(heliograph_discovery_tests
+  SOURCES discovery_test.cpp
+  LIBS heliograph_turntable heliograph_core
+  LABELS unit)
