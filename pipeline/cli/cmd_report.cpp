@@ -9,6 +9,7 @@
 #include "pipeline/core/atomic_file.h"
 #include "pipeline/core/error.h"
 #include "stages/bake/baker.h"
+#include "stages/report/render_report.h"
 #include "stages/report/bake_report.h"
 #include "stages/report/preset_comparison.h"
 
@@ -24,6 +25,7 @@ Command registerReport(CLI::App& app) {
         std::string out = "report";
         bool quick = false;
         bool compareSeed = false;
+        bool render = false;
         std::uint32_t runs = 5;
         std::uint32_t cubeSize = 0;
         std::uint32_t upsample = 1;
@@ -37,6 +39,10 @@ Command registerReport(CLI::App& app) {
     cmd->add_flag("--compare-seed", a->compareSeed,
                   "instead: the default bake and --preset seed side by side on the first --env (full-set wall time, "
                   "per-pass GPU time, error per mip, load average), writing comparison.md and comparison.json");
+    cmd->add_flag("--render", a->render,
+                  "instead: the renderer's IBL against an exact sphere reference (brute force over the environment) "
+                  "per roughness x metallic x NdotV band, for --shading seed and the default, against frame time; "
+                  "writes render_report.md and render_report.json");
     cmd->add_option("--runs", a->runs, "--compare-seed: timed runs per preset, interleaved, after a warm-up (5)");
     cmd->add_option("--cube-size", a->cubeSize, "--compare-seed: cube face size (default: source height / 2)");
     cmd->add_option("--upsample", a->upsample,
@@ -55,6 +61,21 @@ Command registerReport(CLI::App& app) {
                  {std::uint32_t(img.image.width), std::uint32_t(img.image.height), std::move(img.image.pixels)}});
         }
         if (envs.empty()) envs = report::syntheticEnvironments(a->quick);
+        if (a->render) {
+            if (envs.empty() || a->envs.empty())
+                throw InputError("--render", "needs at least one --env (a lat-long HDR or EXR)");
+            auto device = gpu::Device::create({a->gpu.device, a->gpu.validation});
+            auto pool = std::make_shared<gpu::TexturePool>(device);
+            bake::Baker baker(device, pool);
+            std::vector<std::pair<std::string, bake::reference::LatLong>> named;
+            for (auto& e : envs) named.emplace_back(e.name, std::move(e.image));
+            report::RenderReportOptions options;
+            options.out = a->out;
+            if (a->quick) options.roughnesses = {0.3, 0.9};
+            report::runRenderReport(device, pool, baker, named, options);
+            std::cout << fmt::format("wrote {}/render_report.md and render_report.json\n", a->out);
+            return gpuExitStatus(*device);
+        }
         if (a->compareSeed) {
             if (a->cubeSize && (a->cubeSize & (a->cubeSize - 1)))
                 throw InputError("--cube-size", fmt::format("{} is not a power of two", a->cubeSize));

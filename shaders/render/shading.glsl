@@ -252,6 +252,17 @@ vec4 shadeSurface(SurfacePoint s, vec4 base) {
         mat3 envFromWorld = mat3(frame.envFromWorld);
         vec3 irradiance = textureLod(irradianceCube, envFromWorld * N, 0.0).rgb;  // stores E / pi
         vec3 R = reflect(-V, N);
+        // The default looks the prefiltered cube up along the lobe's dominant direction, not R:
+        // the cube was filtered with V = N, and for a rough lobe seen obliquely the reflected
+        // energy leans from R towards N (Lagarde & de Rousiers 2014, "Moving Frostbite to PBR",
+        // sec. 4.9.3), here in Filament's form mix(R, N, alpha^2), alpha = roughness^2. Against
+        // the exact sphere reference (report --render) it beat Frostbite's listing-22 factor,
+        // which over-tilts sharp lobes (+17 % / -15 % at roughness 0.3 on StinsonBeach). The
+        // seed looks along R (--shading seed).
+        if (multiscatter) {
+            float alpha = roughness * roughness;
+            R = normalize(mix(R, N, alpha * alpha));
+        }
         float mip = roughness * (frame.ibl.y - 1.0);
         vec3 prefiltered = textureLod(prefilteredCube, envFromWorld * R, mip).rgb;
         vec3 F = fresnelSchlickRoughness(NdotV, f0, roughness);
