@@ -7,3 +7,9 @@ heliograph_test(heliograph_render_tests
 # measure, tests assert behaviour).
 add_executable(render_bench render_bench.cpp test_scenes.cpp)
 target_link_libraries(render_bench PRIVATE heliograph_render heliograph_bake heliograph_image fmt::fmt)
+
+# Issue 22 item 2: no NaN and no isolated dark pixel on the shared glTF models and USD scenes.
+heliograph_test(heliograph_dark_speck_tests
+  SOURCES dark_speck_test.cpp
+  LIBS heliograph_gpu_test_support heliograph_render heliograph_bake heliograph_image heliograph_gltf heliograph_usd fmt::fmt
+  LABELS gpu)
