@@ -91,7 +91,10 @@ struct TextureRef {
     std::string mimeType;
     int channel = -1;  // -1: rgb(a); 0..3: the single channel a scalar input reads
     int uvSet = 0;
-    bool srgb = false;
+    bool srgb = false;  // decoded from sRGB when sampled (what the renderer does with colorSpace today)
+    // The colour space the file declares its texels in, as authored: MaterialX's srgb_texture,
+    // lin_rec709, acescg, raw..., UsdUVTexture's sRGB / raw / auto; "" when none is declared.
+    std::string colorSpace;
     Wrap wrapS = Wrap::Repeat;
     Wrap wrapT = Wrap::Repeat;
     TextureTransform transform;
@@ -133,6 +136,10 @@ struct Light {
     float exposure = 0.0f;  // radiance = intensity * 2^exposure * color
     float angle = 0.53f;    // DistantLight angular diameter, degrees
     float radius = 0.5f;    // SphereLight
+    // UsdLux inputs:normalize: the emission is divided by the light's area (a sphere's disc
+    // profile, a distant light's cosine-weighted solid angle), so its size leaves the light's
+    // power, and the irradiance it gives, unchanged. Storm reads it so (HdStLight).
+    bool normalize = false;
     float range = 0.0f;     // glTF punctual, 0 = infinite
     float innerConeAngle = 0.0f;
     float outerConeAngle = 0.7853982f;

@@ -78,6 +78,7 @@ void fields(V& v, TextureRef& t) {
     v("transform", t.transform);
     v("scale", t.scale);
     v("bias", t.bias);
+    v("colorSpace", t.colorSpace);
 }
 
 // The material's texture slots, in the order every consumer lists them (the renderer's set 3
@@ -134,6 +135,7 @@ void fields(V& v, Light& l) {
     v("outerConeAngle", l.outerConeAngle);
     v("textureFile", l.textureFile);
     v("textureFormat", l.textureFormat);
+    v("normalize", l.normalize);
 }
 
 template <typename V>

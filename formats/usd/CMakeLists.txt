@@ -26,7 +26,15 @@ add_library(heliograph_usd STATIC
   shading.cpp
   import.cpp
   inspect.cpp
+  mtlx_types.cpp
+  mtlx_specs.cpp
+  mtlx_layer.cpp
+  shading_network.cpp
+  shading_signal.cpp
+  shading_slots.cpp
+  shading_mtlx_graph.cpp
+  shading_mtlx_surfaces.cpp
 )
 target_include_directories(heliograph_usd PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(heliograph_usd PUBLIC heliograph_scene heliograph_core glm::glm fmt::fmt nlohmann_json::nlohmann_json
-                                      PRIVATE PkgConfig::LZ4 Imath::Imath)
+                                      PRIVATE PkgConfig::LZ4 Imath::Imath pugixml::pugixml)

@@ -349,6 +349,7 @@ private:
             scene_.warnings.push_back(fmt::format("<{}>: enableColorTemperature is ignored", prim.path.str()));
         light.angle = lightFloat(prim, "angle").value_or(0.53f);
         light.radius = lightFloat(prim, "radius").value_or(0.5f);
+        light.normalize = lightFloat(prim, "normalize").value_or(0.0f) != 0.0f;
         if (light.type == scene::LightType::Sphere && lightFloat(prim, "treatAsPoint").value_or(0.0f) != 0.0f)
             light.type = scene::LightType::Point;
         if (light.type == scene::LightType::Dome) {

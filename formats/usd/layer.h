@@ -46,6 +46,9 @@ struct Layer {
     std::map<std::string, Value> metadata;  // pseudo-root fields (upAxis, subLayers, ...)
     std::vector<TextPos> subLayerPos;       // one per subLayers entry
     std::map<SdfPath, Spec> specs;          // "/" is the pseudo-root, listing root prims
+    // What a reader of another format (MaterialX) left out, one diagnostic line each; the stage
+    // that opens the layer passes them on as its warnings.
+    std::vector<std::string> warnings;
 
     const Spec* spec(const SdfPath& p) const {
         auto it = specs.find(p);

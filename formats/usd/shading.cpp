@@ -1,6 +1,10 @@
 #include "formats/usd/shading.h"
 
 #include "formats/usd/attributes.h"
+#include "formats/usd/shading_mtlx_graph.h"
+#include "formats/usd/shading_mtlx_surfaces.h"
+#include "formats/usd/shading_network.h"
+#include "formats/usd/shading_slots.h"
 
 #include <fmt/format.h>
 
@@ -11,53 +15,6 @@
 namespace heliograph::usd {
 
 namespace {
-struct Source {
-    const Prim* prim = nullptr;
-    std::string property;  // "outputs:rgb" on a shader, or an interface input holding a value
-};
-
-// Follows a connection through NodeGraph/Material interface attributes to the shader output (or
-// the interface attribute that holds the value).
-Source connectedSource(const Stage& stage, const Prim& prim, const std::string& attr, int depth = 0) {
-    auto targets = stage.connections(prim, attr);
-    if (targets.empty() || depth > 32) return {};
-    const SdfPath& t = targets.front();
-    const Prim* p = stage.find(t.primPath());
-    if (!p) return {};
-    std::string name = t.propertyName();
-    if (p->typeName != "Shader" && !stage.connections(*p, name).empty())
-        if (Source s = connectedSource(stage, *p, name, depth + 1); s.prim) return s;
-    return {p, name};
-}
-
-std::string shaderId(const Stage& stage, const Prim& p) {
-    return readToken(stage, p, "info:id").value_or("");
-}
-
-// An input's value: its own, or the interface attribute it is connected to.
-const Value* inputValue(const Stage& stage, const Prim& shader, const std::string& input, const Layer** layer) {
-    Source s = connectedSource(stage, shader, input);
-    if (s.prim && s.prim->typeName != "Shader") return stage.attribute(*s.prim, s.property, nullptr, layer);
-    return stage.attribute(shader, input, nullptr, layer);
-}
-
-std::optional<float> inputFloat(const Stage& stage, const Prim& shader, const std::string& input) {
-    const Value* v = inputValue(stage, shader, input, nullptr);
-    double d;
-    if (v && v->asDouble(d)) return static_cast<float>(d);
-    return std::nullopt;
-}
-
-template <int N>
-std::optional<glm::vec<N, float>> inputVec(const Stage& stage, const Prim& shader, const std::string& input) {
-    const Value* v = inputValue(stage, shader, input, nullptr);
-    const NumArray* a = v ? v->numbers() : nullptr;
-    if (!a || static_cast<int>(a->data.size()) != N) return std::nullopt;
-    glm::vec<N, float> out;
-    for (int i = 0; i < N; ++i) out[i] = static_cast<float>(a->data[i]);
-    return out;
-}
-
 scene::Wrap parseWrap(const std::string& w) {
     if (w == "mirror") return scene::Wrap::Mirror;
     if (w == "clamp") return scene::Wrap::Clamp;
@@ -65,25 +22,15 @@ scene::Wrap parseWrap(const std::string& w) {
     return scene::Wrap::Repeat;  // repeat, useMetadata
 }
 
-std::string mimeFor(const std::string& path) {
-    std::string ext = std::filesystem::path(path.back() == ']' ? path.substr(0, path.size() - 1) : path).extension().string();
-    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (ext == ".png") return "image/png";
-    if (ext == ".jpg" || ext == ".jpeg") return "image/jpeg";
-    if (ext == ".exr") return "image/x-exr";
-    if (ext == ".hdr") return "image/vnd.radiance";
-    if (ext == ".ktx2") return "image/ktx2";
-    return {};
-}
-
 struct Converter {
     const Stage& stage;
     std::vector<std::string>& warnings;
     ConvertedMaterial out;
+    MtlxNodeReader nodes{stage, warnings};
 
     // Reads the st input chain: UsdTransform2d and UsdPrimvarReader_float2.
     void readSt(const Prim& tex, scene::TextureRef& ref) {
-        Source st = connectedSource(stage, tex, "inputs:st");
+        ShadeSource st = connectedSource(stage, tex, "inputs:st");
         if (!st.prim) return;
         const Prim* reader = st.prim;
         if (shaderId(stage, *st.prim) == "UsdTransform2d") {
@@ -91,7 +38,7 @@ struct Converter {
             if (auto r = inputFloat(stage, xf, "inputs:rotation")) ref.transform.rotation = glm::radians(*r);
             if (auto s = inputVec<2>(stage, xf, "inputs:scale")) ref.transform.scale = *s;
             if (auto t = inputVec<2>(stage, xf, "inputs:translation")) ref.transform.offset = *t;
-            Source in = connectedSource(stage, xf, "inputs:in");
+            ShadeSource in = connectedSource(stage, xf, "inputs:in");
             reader = in.prim;
         }
         if (!reader) return;
@@ -103,103 +50,103 @@ struct Converter {
         }
     }
 
-    // A UsdUVTexture feeding `input`; `color` chooses the "auto" colour space (sRGB for colours).
-    scene::TextureRef readTexture(const Source& src, bool color) {
-        scene::TextureRef ref;
+    // A UsdUVTexture's output; `color` chooses the "auto" colour space (sRGB for colours).
+    InputSignal uvTexture(const ShadeSource& src, bool color) {
         const Prim& tex = *src.prim;
-        const Layer* layer = nullptr;
-        const Value* file = inputValue(stage, tex, "inputs:file", &layer);
-        std::string resolved = file && layer ? stage.resolveAsset(*file, *layer) : std::string();
-        if (resolved.empty()) {
-            warnings.push_back(fmt::format("<{}>: texture has no file; using the fallback", tex.path.str()));
-            return ref;
-        }
-        std::string pkg, member;
-        if (splitPackagePath(resolved, pkg, member)) {
-            auto bytes = stage.resolver().read(resolved);
-            if (!bytes) {
-                warnings.push_back(fmt::format("<{}>: texture {} is not in the package", tex.path.str(), resolved));
-                return ref;
-            }
-            ref.bytes.assign(bytes->begin(), bytes->end());
-        } else if (!stage.resolver().exists(resolved)) {
-            warnings.push_back(fmt::format("<{}>: texture {} not found; using the factor", tex.path.str(), resolved));
-            return ref;
-        }
-        ref.path = resolved;
-        ref.mimeType = mimeFor(resolved);
+        scene::TextureRef ref;
+        if (!resolveTextureFile(stage, tex, "inputs:file", ref, warnings)) return {};
         const std::string& o = src.property;
-        ref.channel = o == "outputs:r" ? 0 : o == "outputs:g" ? 1 : o == "outputs:b" ? 2 : o == "outputs:a" ? 3 : -1;
-        if (auto w = inputValue(stage, tex, "inputs:wrapS", nullptr)) { std::string s; if (w->asString(s)) ref.wrapS = parseWrap(s); }
-        if (auto w = inputValue(stage, tex, "inputs:wrapT", nullptr)) { std::string s; if (w->asString(s)) ref.wrapT = parseWrap(s); }
-        if (auto s = inputVec<4>(stage, tex, "inputs:scale")) ref.scale = *s;
-        if (auto b = inputVec<4>(stage, tex, "inputs:bias")) ref.bias = *b;
+        InputSignal s;
+        s.kind = InputSignal::Kind::Texture;
+        s.channel = o == "outputs:r" ? 0 : o == "outputs:g" ? 1 : o == "outputs:b" ? 2 : o == "outputs:a" ? 3 : -1;
+        s.width = s.channel >= 0 ? 1 : o == "outputs:rgba" ? 4 : 3;
+        if (auto w = inputValue(stage, tex, "inputs:wrapS", nullptr)) { std::string v; if (w->asString(v)) ref.wrapS = parseWrap(v); }
+        if (auto w = inputValue(stage, tex, "inputs:wrapT", nullptr)) { std::string v; if (w->asString(v)) ref.wrapT = parseWrap(v); }
+        if (auto v = inputVec<4>(stage, tex, "inputs:scale")) s.scale = *v;
+        if (auto v = inputVec<4>(stage, tex, "inputs:bias")) s.bias = *v;
         std::string cs = "auto";
         if (auto v = inputValue(stage, tex, "inputs:sourceColorSpace", nullptr)) v->asString(cs);
-        ref.srgb = cs == "sRGB" || (cs == "auto" && color && ref.channel < 0);
+        ref.colorSpace = cs;
+        ref.srgb = cs == "sRGB" || (cs == "auto" && color && s.channel < 0);
         readSt(tex, ref);
-        return ref;
+        s.texture = std::move(ref);
+        return s;
     }
 
-    // The texture or primvar reader behind a surface input, if any.
-    Source source(const Prim& surface, const std::string& input) {
-        Source s = connectedSource(stage, surface, input);
-        if (s.prim && s.prim->typeName == "Shader") return s;
-        return {};
-    }
-
-    void convert(const Prim& materialPrim) {
-        scene::Material& m = out.material;
-        m.name = materialPrim.path.str();
-        const Prim* surface = surfaceShader(stage, materialPrim);
-        if (!surface) {
-            warnings.push_back(fmt::format("<{}>: no UsdPreviewSurface on outputs:surface; using defaults", m.name));
-            return;
-        }
-        const Prim& s = *surface;
-        glm::vec3 diffuse = inputVec<3>(stage, s, "inputs:diffuseColor").value_or(glm::vec3(0.18f));
-        glm::vec3 emissive = inputVec<3>(stage, s, "inputs:emissiveColor").value_or(glm::vec3(0.0f));
-        glm::vec3 specular = inputVec<3>(stage, s, "inputs:specularColor").value_or(glm::vec3(0.0f));
-        int useSpecular = static_cast<int>(inputFloat(stage, s, "inputs:useSpecularWorkflow").value_or(0.0f));
-        float metallic = inputFloat(stage, s, "inputs:metallic").value_or(0.0f);
-        float roughness = inputFloat(stage, s, "inputs:roughness").value_or(0.5f);
-        float opacity = inputFloat(stage, s, "inputs:opacity").value_or(1.0f);
-        float threshold = inputFloat(stage, s, "inputs:opacityThreshold").value_or(0.0f);
-        m.ior = inputFloat(stage, s, "inputs:ior").value_or(1.5f);
-
-        auto textureFor = [&](const std::string& input, bool color, scene::TextureRef& slot) {
-            Source src = source(s, input);
-            if (!src.prim) return false;
-            std::string id = shaderId(stage, *src.prim);
-            if (id == "UsdUVTexture") {
-                slot = readTexture(src, color);
-                return slot.valid();
+    // What a UsdPreviewSurface input reads: a UsdUVTexture or UsdPrimvarReader (native
+    // networks), MaterialX nodes (ND_UsdPreviewSurface_surfaceshader's), or a value.
+    InputSignal signal(const Prim& surface, const std::string& input, int width, bool color) {
+        ShadeSource src = connectedSource(stage, surface, input);
+        if (src.prim && src.prim->typeName == "Shader") {
+            const std::string id = shaderId(stage, *src.prim);
+            if (id == "UsdUVTexture") return uvTexture(src, color);
+            if (id.rfind("UsdPrimvarReader", 0) == 0) {
+                InputSignal s;
+                s.kind = InputSignal::Kind::Primvar;
+                s.width = width;
+                return s;
             }
-            if (id.rfind("UsdPrimvarReader", 0) == 0 && input == "inputs:diffuseColor") out.diffuseFromPrimvar = true;
-            return false;
-        };
-        if (useSpecular) {
-            glm::vec3 base;
-            specularToMetallic(diffuse, specular, base, metallic);
-            diffuse = base;
+            if (id.rfind("ND_", 0) == 0) return nodes.node(*src.prim, src.property, 0);
+            if (id != "UsdTransform2d")
+                warnings.push_back(fmt::format("<{}>: {} is connected to shader \"{}\", which is not supported; "
+                                               "its default is used", surface.path.str(), input, id));
+            return {};
         }
-        bool baseTex = textureFor("inputs:diffuseColor", true, m.baseColorTexture);
-        m.baseColorFactor = glm::vec4(baseTex || out.diffuseFromPrimvar ? glm::vec3(1.0f) : diffuse, opacity);
-        if (!useSpecular && textureFor("inputs:metallic", false, m.metallicTexture)) metallic = 1.0f;
-        if (textureFor("inputs:roughness", false, m.roughnessTexture)) roughness = 1.0f;
+        return nodes.input(surface, input, width);
+    }
+
+    void previewSurface(const Prim& s) {
+        scene::Material& m = out.material;
+        SlotContext slots{s, out, warnings};
+        glm::vec3 diffuse(0.18f), emissive(0.0f);
+        const bool useSpecular = constantOnly(slots, "useSpecularWorkflow", signal(s, "inputs:useSpecularWorkflow", 1, false), 0.0f) != 0.0f;
+        const glm::vec3 specular = constantColor(slots, "specularColor", signal(s, "inputs:specularColor", 3, true), glm::vec3(0.0f));
+        float metallic = 0.0f, roughness = 0.5f;
+        const float opacity = constantOnly(slots, "opacity", signal(s, "inputs:opacity", 1, false), 1.0f);
+        const float threshold = constantOnly(slots, "opacityThreshold", signal(s, "inputs:opacityThreshold", 1, false), 0.0f);
+        m.ior = constantOnly(slots, "ior", signal(s, "inputs:ior", 1, false), 1.5f);
+
+        InputSignal base = signal(s, "inputs:diffuseColor", 3, true);
+        if (base.isConstant()) diffuse = glm::vec3(base.value);
+        if (useSpecular) {
+            glm::vec3 converted;
+            specularToMetallic(diffuse, specular, converted, metallic);
+            diffuse = converted;
+        }
+        if (!base.isConstant()) colorSlot(slots, "diffuseColor", base, diffuse, m.baseColorTexture);
+        m.baseColorFactor = glm::vec4(diffuse, opacity);
+        if (!useSpecular) scalarSlot(slots, "metallic", signal(s, "inputs:metallic", 1, false), metallic, m.metallicTexture);
+        scalarSlot(slots, "roughness", signal(s, "inputs:roughness", 1, false), roughness, m.roughnessTexture);
         m.metallicFactor = std::clamp(metallic, 0.0f, 1.0f);
         m.roughnessFactor = std::clamp(roughness, 0.0f, 1.0f);
-        m.emissiveFactor = textureFor("inputs:emissiveColor", true, m.emissiveTexture) ? glm::vec3(1.0f) : emissive;
-        textureFor("inputs:normal", false, m.normalTexture);
-        textureFor("inputs:occlusion", false, m.occlusionTexture);
-        scene::TextureRef opacityTex;
-        bool opacityConnected = textureFor("inputs:opacity", false, opacityTex);
+        colorSlot(slots, "emissiveColor", signal(s, "inputs:emissiveColor", 3, true), emissive, m.emissiveTexture);
+        m.emissiveFactor = emissive;
+        normalSlot(slots, "normal", signal(s, "inputs:normal", 3, false), m);
+        float occlusion = 1.0f;
+        scalarSlot(slots, "occlusion", signal(s, "inputs:occlusion", 1, false), occlusion, m.occlusionTexture);
+        foldCoat(m, constantOnly(slots, "clearcoat", signal(s, "inputs:clearcoat", 1, false), 0.0f), glm::vec3(1.0f),
+                 constantOnly(slots, "clearcoatRoughness", signal(s, "inputs:clearcoatRoughness", 1, false), 0.01f),
+                 m.ior);
+        const bool opacityVaries = signal(s, "inputs:opacity", 1, false).kind == InputSignal::Kind::Texture;
         if (threshold > 0.0f) {
             m.alphaMode = scene::AlphaMode::Mask;
             m.alphaCutoff = threshold;
-        } else if (opacity < 1.0f || opacityConnected) {
+        } else if (opacity < 1.0f || opacityVaries) {
             m.alphaMode = scene::AlphaMode::Blend;
         }
+    }
+
+    void convert(const Prim& materialPrim) {
+        out.material.name = materialPrim.path.str();
+        const Prim* surface = surfaceShader(stage, materialPrim);
+        if (!surface) {
+            warnings.push_back(fmt::format("<{}>: no supported surface shader on outputs:surface; using defaults",
+                                           out.material.name));
+            return;
+        }
+        const std::string id = shaderId(stage, *surface);
+        if (isMtlxSurfaceModel(id)) convertMtlxSurface(stage, *surface, id, nodes, out, warnings);
+        else previewSurface(*surface);
     }
 };
 }  // namespace
@@ -226,20 +173,25 @@ void specularToMetallic(const glm::vec3& diffuse, const glm::vec3& specular, glm
     baseColor = glm::clamp(glm::mix(fromDiffuse, fromSpecular, metallic * metallic), 0.0f, 1.0f);
 }
 
+namespace {
+bool isSurfaceModel(const std::string& id) {
+    return id == "UsdPreviewSurface" || id == "ND_UsdPreviewSurface_surfaceshader" || isMtlxSurfaceModel(id);
+}
+}  // namespace
+
 const Prim* surfaceShader(const Stage& stage, const Prim& material) {
+    // outputs:surface, then the render contexts' (outputs:mtlx:surface, ...): the universal one
+    // first, as UsdShadeMaterial::ComputeSurfaceSource does when asked for no context.
     std::vector<std::string> outputs{"outputs:surface"};
     for (auto& p : material.propertyNames)
         if (p != "outputs:surface" && p.rfind("outputs:", 0) == 0 && p.size() > 8 &&
             p.compare(p.size() - 8, 8, ":surface") == 0)
             outputs.push_back(p);
-    const Prim* any = nullptr;
     for (auto& o : outputs) {
-        Source s = connectedSource(stage, material, o);
-        if (!s.prim || s.prim->typeName != "Shader") continue;
-        if (shaderId(stage, *s.prim) == "UsdPreviewSurface") return s.prim;
-        if (!any) any = s.prim;
+        ShadeSource s = connectedSource(stage, material, o);
+        if (s.prim && s.prim->typeName == "Shader" && isSurfaceModel(shaderId(stage, *s.prim))) return s.prim;
     }
-    return any && shaderId(stage, *any) == "UsdPreviewSurface" ? any : nullptr;
+    return nullptr;
 }
 
 ConvertedMaterial convertMaterial(const Stage& stage, const Prim& material, std::vector<std::string>& warnings) {

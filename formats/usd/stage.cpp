@@ -1,6 +1,7 @@
 #include "formats/usd/stage.h"
 
 #include "formats/usd/crate.h"
+#include "formats/usd/mtlx_layer.h"
 #include "formats/usd/parser.h"
 #include "pipeline/core/error.h"
 
@@ -56,6 +57,7 @@ std::shared_ptr<Layer> readLayer(const std::string& resolved, AssetResolver& res
     // Crate or text by the first bytes, never by the extension (OpenUSD's .usd format sniffs the
     // same way; a package member too).
     if (isCrate(bytes->data)) return readCrate(std::move(*bytes), id);
+    if (isMtlxIdentifier(id)) return readMtlxLayer(bytes->data, id);
     return parseUsda(bytes->data, id);
 }
 
@@ -77,6 +79,7 @@ struct Stage::Impl {
                              fmt::format("cannot open layer @{}@ (resolved to {})", authored, resolved));
         }
         auto layer = readLayer(resolved, s.resolver_);
+        s.warnings_.insert(s.warnings_.end(), layer->warnings.begin(), layer->warnings.end());
         s.layers_[resolved] = layer;
         s.layers_[layer->path] = layer;
         return layer;

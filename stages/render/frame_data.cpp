@@ -73,7 +73,7 @@ LightSetup buildLights(const std::vector<scene::Light>& lights, const RenderSett
             case scene::LightType::Distant: {
                 // Radiance over a disc of the given angular diameter, or (angle 0, glTF) lux.
                 const double half = glm::radians(double(l.angle)) * 0.5;
-                if (l.angle > 0.0f) value *= float(M_PI * std::sin(half) * std::sin(half));
+                if (l.angle > 0.0f && !l.normalize) value *= float(M_PI * std::sin(half) * std::sin(half));
                 d.position = glm::vec4(-forward, LIGHT_DISTANT);
                 d.params.w = float(std::sin(std::min(half, M_PI / 2)));  // the disc (0: a delta light)
                 float lum = glm::dot(value, glm::vec3(0.2126f, 0.7152f, 0.0722f));
@@ -86,7 +86,7 @@ LightSetup buildLights(const std::vector<scene::Light>& lights, const RenderSett
                 const double scale = std::max(
                     {glm::length(glm::dvec3(m[0])), glm::length(glm::dvec3(m[1])), glm::length(glm::dvec3(m[2]))});
                 const float radius = float(l.radius * scale);
-                value *= float(M_PI) * radius * radius;
+                if (!l.normalize) value *= float(M_PI) * radius * radius;
                 d.position = glm::vec4(position, LIGHT_POINT);
                 d.params.w = radius;  // area light: see pbr.frag's areaLobe
                 break;
