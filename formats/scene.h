@@ -117,6 +117,9 @@ struct Material {
     AlphaMode alphaMode = AlphaMode::Opaque;
     float alphaCutoff = 0.5f;
     bool doubleSided = false;
+    // The base colour is multiplied by the mesh's vertex colour (glTF COLOR_0 always; USD when
+    // a primvar reader drives diffuseColor: the importer puts that primvar in displayColor).
+    bool vertexColor = false;
     TextureRef baseColorTexture;
     TextureRef metallicTexture;   // glTF: metallicRoughness texture, channel 2 (B)
     TextureRef roughnessTexture;  // glTF: metallicRoughness texture, channel 1 (G)

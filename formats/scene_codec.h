@@ -13,7 +13,7 @@
 namespace heliograph::scene {
 
 // The layout's version: part of the magic, and of every key whose artifact holds a scene.
-inline constexpr int kSceneCodecVersion = 3;  // 3: TextureRef::colorSpace, Light::normalize
+inline constexpr int kSceneCodecVersion = 4;  // 3: TextureRef::colorSpace, Light::normalize; 4: Material::vertexColor
 
 std::vector<std::uint8_t> encodeScene(const Scene& scene);
 // Throws std::runtime_error for truncated, oversized or foreign data.

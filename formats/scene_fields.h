@@ -104,6 +104,7 @@ void fields(V& v, Material& m) {
     v("alphaMode", m.alphaMode);
     v("alphaCutoff", m.alphaCutoff);
     v("doubleSided", m.doubleSided);
+    v("vertexColor", m.vertexColor);
     v("baseColorTexture", m.baseColorTexture);
     v("metallicTexture", m.metallicTexture);
     v("roughnessTexture", m.roughnessTexture);

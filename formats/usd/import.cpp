@@ -102,6 +102,7 @@ private:
             index = static_cast<int>(scene_.materials.size());
             scene_.materials.push_back(std::move(c.material));
             stPrimvar_[index] = c.stPrimvar;
+            if (!c.colorPrimvar.empty()) colorPrimvar_[index] = {c.colorPrimvar, c.colorPrimvarFallback};
         }
         materials_[path.str()] = index;
         return index;
@@ -149,6 +150,7 @@ private:
             mesh = tessellateCapsule(readScalar(stage_, prim, "radius").value_or(0.5),
                                      readScalar(stage_, prim, "height").value_or(1.0), axis);
         readCommonGprim(prim, mesh);
+        readColorPrimvar(prim, mesh, direct >= 0 ? direct : inherited);
         mesh.leftHanded = false;  // tessellation winds counter-clockwise already
         place(std::move(mesh), prim, world, direct, inherited);
     }
@@ -195,11 +197,27 @@ private:
         if (!readPrimvar(stage_, prim, "primvars:normals", mesh.normals, scene::Interpolation::Vertex))
             readPrimvar(stage_, prim, "normals", mesh.normals, scene::Interpolation::Vertex);
         readCommonGprim(prim, mesh);
+        readColorPrimvar(prim, mesh, direct >= 0 ? direct : inherited);
         readSt(prim, mesh, direct >= 0 ? direct : inherited);
         readSubdivision(prim, mesh.subdivision);
         readSubsets(prim, mesh);
         checkPrimvarSizes(prim, mesh);
         place(std::move(mesh), prim, world, direct, inherited);
+    }
+
+    // A material whose base colour a primvar reader drives multiplies in the mesh's vertex
+    // colour: the mesh carries that primvar (of whatever name) as its displayColor, or the
+    // reader's fallback where it has none (UsdPrimvarReader's rule).
+    void readColorPrimvar(const Prim& prim, scene::Mesh& mesh, int material) {
+        auto it = colorPrimvar_.find(material);
+        if (material < 0 || it == colorPrimvar_.end()) return;
+        scene::Primvar<glm::vec3> pv;
+        if (!readPrimvar(stage_, prim, "primvars:" + it->second.name, pv, scene::Interpolation::Constant)) {
+            pv = {};
+            pv.values = {it->second.fallback};
+            pv.interpolation = scene::Interpolation::Constant;
+        }
+        mesh.displayColor = std::move(pv);
     }
 
     void readSt(const Prim& prim, scene::Mesh& mesh, int material) {
@@ -372,6 +390,11 @@ private:
     std::map<std::string, int> materials_;
     bool collectionBindingsSeen_ = false;  // else direct bindings alone decide, top-down
     std::map<int, std::string> stPrimvar_;
+    struct ColorPrimvar {
+        std::string name;
+        glm::vec3 fallback;
+    };
+    std::map<int, ColorPrimvar> colorPrimvar_;  // materials whose diffuseColor a primvar reader drives
 };
 }  // namespace
 

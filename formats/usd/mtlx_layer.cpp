@@ -1,15 +1,15 @@
 #include "formats/usd/mtlx_layer.h"
 
-#include "formats/usd/mtlx_specs.h"
-#include "formats/usd/mtlx_types.h"
-#include "pipeline/core/error.h"
-
 #include <fmt/format.h>
-#include <pugixml.hpp>
 
 #include <algorithm>
 #include <map>
+#include <pugixml.hpp>
 #include <set>
+
+#include "formats/usd/mtlx_specs.h"
+#include "formats/usd/mtlx_types.h"
+#include "pipeline/core/error.h"
 
 namespace heliograph::usd {
 
@@ -52,15 +52,14 @@ std::string inherited(pugi::xml_node n, const char* name) {
 bool isAbsolutePath(const std::string& p) { return !p.empty() && (p[0] == '/' || p.find("://") != std::string::npos); }
 
 struct Scope {
-    SdfPath path;                 // where the nodes an input may name live
-    pugi::xml_node graph;         // the enclosing <nodegraph>, or none (document level)
-    SdfPath material;             // the material a shader's inputs belong to, or empty
+    SdfPath path;          // where the nodes an input may name live
+    pugi::xml_node graph;  // the enclosing <nodegraph>, or none (document level)
+    SdfPath material;      // the material a shader's inputs belong to, or empty
 };
 
 class Reader {
 public:
-    Reader(std::string_view xml, const std::string& id)
-        : xml_(xml), layer_(std::make_shared<Layer>()), w_(*layer_) {
+    Reader(std::string_view xml, const std::string& id) : xml_(xml), layer_(std::make_shared<Layer>()), w_(*layer_) {
         layer_->path = id;
         lineStarts_.push_back(0);
         for (std::size_t i = 0; i < xml.size(); ++i)
@@ -77,9 +76,9 @@ public:
         }
         pugi::xml_node root = doc_.document_element();
         if (std::string_view(root.name()) != "materialx")
-            throw InputError(SourceLocation{layer_->path, pos(root).line, pos(root).column},
-                             fmt::format("not a MaterialX document: the root element is <{}>, not <materialx>",
-                                         root.name()));
+            throw InputError(
+                SourceLocation{layer_->path, pos(root).line, pos(root).column},
+                fmt::format("not a MaterialX document: the root element is <{}>, not <materialx>", root.name()));
         docColorSpace_ = attr(root, "colorspace");
         authorLayerMetadata(root);
         indexTopLevel(root);
@@ -117,7 +116,8 @@ private:
             d->entries["colorSpace"] = Value(docColorSpace_);
             layer_->metadata["customLayerData"] = Value(std::shared_ptr<const Dictionary>(std::move(d)));
         }
-        if (std::string cms = attr(root, "cms"); !cms.empty()) layer_->metadata["colorManagementSystem"] = Value(Token{cms});
+        if (std::string cms = attr(root, "cms"); !cms.empty())
+            layer_->metadata["colorManagementSystem"] = Value(Token{cms});
     }
 
     // Names must be unique among siblings (MaterialX refuses the document otherwise), also once
@@ -146,8 +146,10 @@ private:
                 claim(names, e, name);
                 if (!attr(e, "nodedef").empty())
                     warn(e, fmt::format("nodegraph '{}' implements nodedef '{}' (a custom node), which is not "
-                                        "supported; ignored", attr(e, "name"), attr(e, "nodedef")));
-                else graphs_[name] = e;
+                                        "supported; ignored",
+                                        attr(e, "name"), attr(e, "nodedef")));
+                else
+                    graphs_[name] = e;
             } else if (cat == "material" && e.child("shaderref")) {
                 warn(e, fmt::format("material '{}' uses <shaderref> (MaterialX 1.37); not supported, ignored",
                                     attr(e, "name")));
@@ -191,8 +193,8 @@ private:
     pugi::xml_node findNode(const Scope& scope, const std::string& name) {
         if (scope.graph) {
             for (pugi::xml_node e : scope.graph.children())
-                if (e.type() == pugi::node_element && attr(e, "name") == name && std::string_view(e.name()) != "input" &&
-                    std::string_view(e.name()) != "output")
+                if (e.type() == pugi::node_element && attr(e, "name") == name &&
+                    std::string_view(e.name()) != "input" && std::string_view(e.name()) != "output")
                     return e;
             return {};
         }
@@ -236,7 +238,8 @@ private:
             }
             if (scope.material.empty()) {
                 warn(in, fmt::format("input '{}' of '{}' connects to node graph '{}' from inside a node graph, which "
-                                     "is not supported; left unconnected", attr(in, "name"), owner, graphName));
+                                     "is not supported; left unconnected",
+                                     attr(in, "name"), owner, graphName));
                 return std::nullopt;
             }
             std::string out;
@@ -260,7 +263,8 @@ private:
                     return scope.path.appendProperty("inputs:" + usdName(iface));
                 }
             warn(in, fmt::format("input '{}' of '{}' names interface input '{}', which the node graph does not "
-                                 "declare; left unconnected", attr(in, "name"), owner, iface));
+                                 "declare; left unconnected",
+                                 attr(in, "name"), owner, iface));
         }
         return std::nullopt;
     }
@@ -292,7 +296,8 @@ private:
         const std::string channels = attr(in, "channels"), type = attr(in, "type");
         if (sourceType.empty()) {
             warn(in, fmt::format("input '{}' of '{}' selects channels \"{}\" of an output of unknown type; "
-                                 "left unconnected", attr(in, "name"), attr(in.parent(), "name"), channels));
+                                 "left unconnected",
+                                 attr(in, "name"), attr(in.parent(), "name"), channels));
             return std::nullopt;
         }
         SdfPath node = prim.parent().appendChild(prim.name() + "_" + usdName(attr(in, "name")) + "_channels");
@@ -369,16 +374,20 @@ private:
                 claim(names, e, "outputs:" + usdName(attr(e, "name")));
             } else if (!isDeclaration(cat) && !attr(e, "name").empty()) {
                 claim(names, e, usdName(attr(e, "name")));
-                if (attr(e, "type").empty()) warn(e, fmt::format("node '{}' has no type; ignored", attr(e, "name")));
-                else authorNode(e, scope);
+                if (attr(e, "type").empty())
+                    warn(e, fmt::format("node '{}' has no type; ignored", attr(e, "name")));
+                else
+                    authorNode(e, scope);
             }
         }
         for (pugi::xml_node o : graph.children("output")) {
             const std::string name = "outputs:" + usdName(attr(o, "name"));
             const std::string type = mtlx::usdTypeName(attr(o, "type"));
             std::string sourceType;
-            if (auto source = sourceOf(o, scope, &sourceType)) w_.connect(path, name, type, *source, pos(o));
-            else w_.attribute(path, name, type, pos(o));
+            if (auto source = sourceOf(o, scope, &sourceType))
+                w_.connect(path, name, type, *source, pos(o));
+            else
+                w_.attribute(path, name, type, pos(o));
         }
     }
 

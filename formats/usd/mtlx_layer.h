@@ -19,11 +19,11 @@
 // the layer's warnings say what was left out.
 #pragma once
 
-#include "formats/usd/layer.h"
-
 #include <memory>
 #include <string>
 #include <string_view>
+
+#include "formats/usd/layer.h"
 
 namespace heliograph::usd {
 

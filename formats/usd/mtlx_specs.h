@@ -3,9 +3,9 @@
 // MaterialX reader presents a .mtlx document as such a layer.
 #pragma once
 
-#include "formats/usd/layer.h"
-
 #include <string>
+
+#include "formats/usd/layer.h"
 
 namespace heliograph::usd {
 

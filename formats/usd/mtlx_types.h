@@ -3,11 +3,11 @@
 // names MaterialX gives nodes and their nodedefs.
 #pragma once
 
-#include "formats/usd/value.h"
-
 #include <optional>
 #include <string>
 #include <string_view>
+
+#include "formats/usd/value.h"
 
 namespace heliograph::usd::mtlx {
 

@@ -1,16 +1,16 @@
 #include "formats/usd/shading.h"
 
-#include "formats/usd/attributes.h"
-#include "formats/usd/shading_mtlx_graph.h"
-#include "formats/usd/shading_mtlx_surfaces.h"
-#include "formats/usd/shading_network.h"
-#include "formats/usd/shading_slots.h"
-
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+
+#include "formats/usd/attributes.h"
+#include "formats/usd/shading_mtlx_graph.h"
+#include "formats/usd/shading_mtlx_surfaces.h"
+#include "formats/usd/shading_network.h"
+#include "formats/usd/shading_slots.h"
 
 namespace heliograph::usd {
 
@@ -54,14 +54,28 @@ struct Converter {
     InputSignal uvTexture(const ShadeSource& src, bool color) {
         const Prim& tex = *src.prim;
         scene::TextureRef ref;
-        if (!resolveTextureFile(stage, tex, "inputs:file", ref, warnings)) return {};
         const std::string& o = src.property;
         InputSignal s;
         s.kind = InputSignal::Kind::Texture;
         s.channel = o == "outputs:r" ? 0 : o == "outputs:g" ? 1 : o == "outputs:b" ? 2 : o == "outputs:a" ? 3 : -1;
         s.width = s.channel >= 0 ? 1 : o == "outputs:rgba" ? 4 : 3;
-        if (auto w = inputValue(stage, tex, "inputs:wrapS", nullptr)) { std::string v; if (w->asString(v)) ref.wrapS = parseWrap(v); }
-        if (auto w = inputValue(stage, tex, "inputs:wrapT", nullptr)) { std::string v; if (w->asString(v)) ref.wrapT = parseWrap(v); }
+        if (!resolveTextureFile(stage, tex, "inputs:file", ref, warnings)) {
+            // No texture: UsdUVTexture's fallback (0, 0, 0, 1 unless authored), as Storm reads it.
+            glm::vec4 fallback(0.0f, 0.0f, 0.0f, 1.0f);
+            if (auto f = inputVec<4>(stage, tex, "inputs:fallback"))
+                fallback = *f;
+            else if (auto f3 = inputVec<3>(stage, tex, "inputs:fallback"))
+                fallback = glm::vec4(*f3, 1.0f);
+            return InputSignal::constant(s.channel >= 0 ? glm::vec4(fallback[s.channel]) : fallback, s.width);
+        }
+        if (auto w = inputValue(stage, tex, "inputs:wrapS", nullptr)) {
+            std::string v;
+            if (w->asString(v)) ref.wrapS = parseWrap(v);
+        }
+        if (auto w = inputValue(stage, tex, "inputs:wrapT", nullptr)) {
+            std::string v;
+            if (w->asString(v)) ref.wrapT = parseWrap(v);
+        }
         if (auto v = inputVec<4>(stage, tex, "inputs:scale")) s.scale = *v;
         if (auto v = inputVec<4>(stage, tex, "inputs:bias")) s.bias = *v;
         std::string cs = "auto";
@@ -73,6 +87,23 @@ struct Converter {
         return s;
     }
 
+    // A UsdPrimvarReader: its primvar, with the fallback a mesh without it shows.
+    InputSignal primvarReader(const Prim& reader, int width) {
+        InputSignal s;
+        s.kind = InputSignal::Kind::Primvar;
+        s.width = width;
+        if (const Value* v = inputValue(stage, reader, "inputs:varname", nullptr)) v->asString(s.primvar);
+        if (const Value* f = inputValue(stage, reader, "inputs:fallback", nullptr)) {
+            double d;
+            if (const NumArray* a = f->numbers())
+                for (std::size_t i = 0; i < std::min<std::size_t>(4, a->data.size()); ++i)
+                    s.value[int(i)] = float(a->data[i]);
+            else if (f->asDouble(d))
+                s.value = glm::vec4(float(d));
+        }
+        return s;
+    }
+
     // What a UsdPreviewSurface input reads: a UsdUVTexture or UsdPrimvarReader (native
     // networks), MaterialX nodes (ND_UsdPreviewSurface_surfaceshader's), or a value.
     InputSignal signal(const Prim& surface, const std::string& input, int width, bool color) {
@@ -80,16 +111,13 @@ struct Converter {
         if (src.prim && src.prim->typeName == "Shader") {
             const std::string id = shaderId(stage, *src.prim);
             if (id == "UsdUVTexture") return uvTexture(src, color);
-            if (id.rfind("UsdPrimvarReader", 0) == 0) {
-                InputSignal s;
-                s.kind = InputSignal::Kind::Primvar;
-                s.width = width;
-                return s;
-            }
+            if (id.rfind("UsdPrimvarReader", 0) == 0) return primvarReader(*src.prim, width);
             if (id.rfind("ND_", 0) == 0) return nodes.node(*src.prim, src.property, 0);
             if (id != "UsdTransform2d")
-                warnings.push_back(fmt::format("<{}>: {} is connected to shader \"{}\", which is not supported; "
-                                               "its default is used", surface.path.str(), input, id));
+                warnings.push_back(
+                    fmt::format("<{}>: {} is connected to shader \"{}\", which is not supported; "
+                                "its default is used",
+                                surface.path.str(), input, id));
             return {};
         }
         return nodes.input(surface, input, width);
@@ -99,11 +127,14 @@ struct Converter {
         scene::Material& m = out.material;
         SlotContext slots{s, out, warnings};
         glm::vec3 diffuse(0.18f), emissive(0.0f);
-        const bool useSpecular = constantOnly(slots, "useSpecularWorkflow", signal(s, "inputs:useSpecularWorkflow", 1, false), 0.0f) != 0.0f;
-        const glm::vec3 specular = constantColor(slots, "specularColor", signal(s, "inputs:specularColor", 3, true), glm::vec3(0.0f));
+        const bool useSpecular =
+            constantOnly(slots, "useSpecularWorkflow", signal(s, "inputs:useSpecularWorkflow", 1, false), 0.0f) != 0.0f;
+        const glm::vec3 specular =
+            constantColor(slots, "specularColor", signal(s, "inputs:specularColor", 3, true), glm::vec3(0.0f));
         float metallic = 0.0f, roughness = 0.5f;
         const float opacity = constantOnly(slots, "opacity", signal(s, "inputs:opacity", 1, false), 1.0f);
-        const float threshold = constantOnly(slots, "opacityThreshold", signal(s, "inputs:opacityThreshold", 1, false), 0.0f);
+        const float threshold =
+            constantOnly(slots, "opacityThreshold", signal(s, "inputs:opacityThreshold", 1, false), 0.0f);
         m.ior = constantOnly(slots, "ior", signal(s, "inputs:ior", 1, false), 1.5f);
 
         InputSignal base = signal(s, "inputs:diffuseColor", 3, true);
@@ -113,9 +144,10 @@ struct Converter {
             specularToMetallic(diffuse, specular, converted, metallic);
             diffuse = converted;
         }
-        if (!base.isConstant()) colorSlot(slots, "diffuseColor", base, diffuse, m.baseColorTexture);
+        if (!base.isConstant()) baseColorSlot(slots, "diffuseColor", base, diffuse, m.baseColorTexture);
         m.baseColorFactor = glm::vec4(diffuse, opacity);
-        if (!useSpecular) scalarSlot(slots, "metallic", signal(s, "inputs:metallic", 1, false), metallic, m.metallicTexture);
+        if (!useSpecular)
+            scalarSlot(slots, "metallic", signal(s, "inputs:metallic", 1, false), metallic, m.metallicTexture);
         scalarSlot(slots, "roughness", signal(s, "inputs:roughness", 1, false), roughness, m.roughnessTexture);
         m.metallicFactor = std::clamp(metallic, 0.0f, 1.0f);
         m.roughnessFactor = std::clamp(roughness, 0.0f, 1.0f);
@@ -140,13 +172,15 @@ struct Converter {
         out.material.name = materialPrim.path.str();
         const Prim* surface = surfaceShader(stage, materialPrim);
         if (!surface) {
-            warnings.push_back(fmt::format("<{}>: no supported surface shader on outputs:surface; using defaults",
-                                           out.material.name));
+            warnings.push_back(
+                fmt::format("<{}>: no supported surface shader on outputs:surface; using defaults", out.material.name));
             return;
         }
         const std::string id = shaderId(stage, *surface);
-        if (isMtlxSurfaceModel(id)) convertMtlxSurface(stage, *surface, id, nodes, out, warnings);
-        else previewSurface(*surface);
+        if (isMtlxSurfaceModel(id))
+            convertMtlxSurface(stage, *surface, id, nodes, out, warnings);
+        else
+            previewSurface(*surface);
     }
 };
 }  // namespace

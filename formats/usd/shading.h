@@ -2,18 +2,21 @@
 // primvar readers and UsdTransform2d.
 #pragma once
 
-#include "formats/scene.h"
-#include "formats/usd/stage.h"
-
 #include <string>
 #include <vector>
+
+#include "formats/scene.h"
+#include "formats/usd/stage.h"
 
 namespace heliograph::usd {
 
 struct ConvertedMaterial {
     scene::Material material;
-    std::string stPrimvar;             // varname of the primvar reader feeding texture st, if any
-    bool diffuseFromPrimvar = false;   // diffuseColor driven by a primvar reader (displayColor)
+    std::string stPrimvar;  // varname of the primvar reader feeding texture st, if any
+    // diffuseColor driven by a primvar reader (material.vertexColor): the primvar each bound mesh
+    // carries as its displayColor, and what a mesh without it shows (the reader's fallback).
+    std::string colorPrimvar;
+    glm::vec3 colorPrimvarFallback{0.0f};
 };
 
 // Converts the Material prim `material`. Unsupported networks fall back to the preview defaults;

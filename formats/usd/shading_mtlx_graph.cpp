@@ -1,11 +1,11 @@
 #include "formats/usd/shading_mtlx_graph.h"
 
-#include "formats/usd/mtlx_types.h"
-#include "formats/usd/shading_network.h"
-
 #include <fmt/format.h>
 
 #include <algorithm>
+
+#include "formats/usd/mtlx_types.h"
+#include "formats/usd/shading_network.h"
 
 namespace heliograph::usd {
 
@@ -49,13 +49,24 @@ scene::Wrap addressMode(const std::string& m) {
 
 int channelIndex(char c) {
     switch (c) {
-        case 'r': case 'x': return 0;
-        case 'g': case 'y': return 1;
-        case 'b': case 'z': return 2;
-        case 'a': case 'w': return 3;
-        case '0': return 4;  // the constant 0 and 1 of swizzle strings
-        case '1': return 5;
-        default: return -1;
+        case 'r':
+        case 'x':
+            return 0;
+        case 'g':
+        case 'y':
+            return 1;
+        case 'b':
+        case 'z':
+            return 2;
+        case 'a':
+        case 'w':
+            return 3;
+        case '0':
+            return 4;  // the constant 0 and 1 of swizzle strings
+        case '1':
+            return 5;
+        default:
+            return -1;
     }
 }
 }  // namespace
@@ -97,8 +108,8 @@ InputSignal MtlxNodeReader::input(const Prim& shader, const std::string& name, i
         glm::vec3 c(value);
         const std::string cs = declaredColorSpace(stage_, shader, name);
         if (!toLinearRec709(c, cs))
-            warn(*holder, fmt::format("{}: colour space \"{}\" is not known; the value is read as linear Rec.709",
-                                      name, cs));
+            warn(*holder,
+                 fmt::format("{}: colour space \"{}\" is not known; the value is read as linear Rec.709", name, cs));
         value = glm::vec4(c, value.w);
     }
     return InputSignal::constant(widen(value, w, width), width);
@@ -211,8 +222,9 @@ InputSignal MtlxNodeReader::normalMap(const Prim& n, int depth) {
     InputSignal in = inputOr(n, "in", 3, glm::vec4(0.5f, 0.5f, 1.0f, 0.0f), depth);
     const std::string space = stringInput(n, "space", "tangent");
     if (space == "object")
-        warn(n, "an object-space normal map is read as tangent space (the same where the uv frame follows the "
-                "object's axes)");
+        warn(n,
+             "an object-space normal map is read as tangent space (the same where the uv frame follows the "
+             "object's axes)");
     InputSignal scale = inputOr(n, "scale", 1, glm::vec4(1.0f), depth);
     if (!scale.isConstant()) warn(n, "a normal map scale that is not a constant is not supported; 1 is used");
     if (in.kind == InputSignal::Kind::Constant) return InputSignal::constant(glm::vec4(0, 0, 1, 0), 3);
@@ -233,17 +245,19 @@ InputSignal MtlxNodeReader::arithmetic(const Prim& n, const std::string& cat, in
     InputSignal b = inputOr(n, "in2", w2, glm::vec4(product ? 1.0f : 0.0f), depth);
     const glm::vec4 bv = widen(b.value, b.width, width);
     if (a.isConstant() && b.isConstant()) {
-        glm::vec4 v = cat == "multiply" ? a.value * bv : cat == "add" ? a.value + bv : cat == "subtract" ? a.value - bv
-                                                                                     : a.value / bv;
+        glm::vec4 v = cat == "multiply"   ? a.value * bv
+                      : cat == "add"      ? a.value + bv
+                      : cat == "subtract" ? a.value - bv
+                                          : a.value / bv;
         return InputSignal::constant(v, width);
     }
     bool ok = false;
     if (b.isConstant()) {
-        ok = cat == "multiply"   ? applyAffine(a, bv, glm::vec4(0.0f))
-             : cat == "add"      ? applyAffine(a, glm::vec4(1.0f), bv)
-             : cat == "subtract" ? applyAffine(a, glm::vec4(1.0f), -bv)
-                                 : glm::all(glm::notEqual(bv, glm::vec4(0.0f))) &&
-                                       applyAffine(a, 1.0f / bv, glm::vec4(0.0f));
+        ok = cat == "multiply" ? applyAffine(a, bv, glm::vec4(0.0f))
+             : cat == "add"    ? applyAffine(a, glm::vec4(1.0f), bv)
+             : cat == "subtract"
+                 ? applyAffine(a, glm::vec4(1.0f), -bv)
+                 : glm::all(glm::notEqual(bv, glm::vec4(0.0f))) && applyAffine(a, 1.0f / bv, glm::vec4(0.0f));
         if (ok) return a;
     } else if (a.isConstant() && cat != "divide") {
         const glm::vec4 av = widen(a.value, a.width, width);
@@ -281,8 +295,8 @@ InputSignal MtlxNodeReader::select(const Prim& n, InputSignal in, const std::str
     std::vector<int> idx;
     for (char c : channels) idx.push_back(channelIndex(c));
     if (idx.empty() || int(idx.size()) != width || std::count(idx.begin(), idx.end(), -1)) {
-        warn(n, fmt::format("channels \"{}\" do not select {} components; the input keeps its default", channels,
-                            width));
+        warn(n,
+             fmt::format("channels \"{}\" do not select {} components; the input keeps its default", channels, width));
         return {};
     }
     if (in.isConstant()) {
@@ -302,7 +316,8 @@ InputSignal MtlxNodeReader::select(const Prim& n, InputSignal in, const std::str
         return in;
     }
     warn(n, fmt::format("channels \"{}\" reorder a varying value, which the material cannot hold; the input keeps "
-                        "its default", channels));
+                        "its default",
+                        channels));
     return {};
 }
 
@@ -313,7 +328,8 @@ InputSignal MtlxNodeReader::convert(const Prim& n, InputSignal in, int width) {
         return in;
     }
     warn(n, fmt::format("converting a varying {}-component value to {} components is not supported; the input "
-                        "keeps its default", in.width, width));
+                        "keeps its default",
+                        in.width, width));
     return {};
 }
 
@@ -338,17 +354,21 @@ InputSignal MtlxNodeReader::primvar(const Prim& n, const std::string& name, int 
         s.primvar = name;
         return s;
     }
-    if (name == "displayColor" && width >= 3) {
+    const bool usdReader = mtlx::categoryOf(shaderId(stage_, n)) == "UsdPrimvarReader";
+    InputSignal fallback = inputOr(n, usdReader ? "fallback" : "default", width, glm::vec4(0.0f), depth);
+    if (width >= 3 && !name.empty() && fallback.isConstant()) {
+        // A colour primvar: the importer gives each bound mesh that primvar as its vertex colour
+        // (or this default where the mesh lacks it).
         InputSignal s;
         s.kind = InputSignal::Kind::Primvar;
         s.width = width;
         s.primvar = name;
+        s.value = fallback.value;
         return s;
     }
-    warn(n, fmt::format("primvar \"{}\" ({} components) is not one the renderer reads; its default is used", name,
-                        width));
-    const bool usdReader = mtlx::categoryOf(shaderId(stage_, n)) == "UsdPrimvarReader";
-    return inputOr(n, usdReader ? "fallback" : "default", width, glm::vec4(0.0f), depth);
+    warn(n,
+         fmt::format("primvar \"{}\" ({} components) is not one the renderer reads; its default is used", name, width));
+    return fallback;
 }
 
 }  // namespace heliograph::usd

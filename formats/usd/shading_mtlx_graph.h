@@ -5,12 +5,12 @@
 // an unknown node) is a warning naming the node and the fallback taken, never an error.
 #pragma once
 
-#include "formats/usd/shading_signal.h"
-#include "formats/usd/stage.h"
-
 #include <set>
 #include <string>
 #include <vector>
+
+#include "formats/usd/shading_signal.h"
+#include "formats/usd/stage.h"
 
 namespace heliograph::usd {
 

@@ -1,11 +1,11 @@
 #include "formats/usd/shading_mtlx_surfaces.h"
 
-#include "formats/usd/shading_slots.h"
-
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
+
+#include "formats/usd/shading_slots.h"
 
 namespace heliograph::usd {
 
@@ -24,7 +24,9 @@ public:
     }
 
     InputSignal in(const std::string& name, int width) { return nodes_.input(surface_, "inputs:" + name, width); }
-    float constant(const std::string& name, float fallback) { return constantOnly(slots_, name, in(name, 1), fallback); }
+    float constant(const std::string& name, float fallback) {
+        return constantOnly(slots_, name, in(name, 1), fallback);
+    }
     glm::vec3 color(const std::string& name, glm::vec3 fallback) {
         return constantColor(slots_, name, in(name, 3), fallback);
     }
@@ -32,21 +34,26 @@ public:
 
     // weight * colour into a colour slot (either may vary, not both).
     void weightedColor(const std::string& weightName, float weightDefault, const std::string& colorName,
-                       glm::vec3 colorDefault, glm::vec3& factor, scene::TextureRef& tex) {
+                       glm::vec3 colorDefault, glm::vec3& factor, scene::TextureRef& tex, bool base = false) {
+        auto slot = [&](const InputSignal& c) {
+            return base ? baseColorSlot(slots_, colorName, c, factor, tex)
+                        : colorSlot(slots_, colorName, c, factor, tex);
+        };
         InputSignal w = in(weightName, 1), c = in(colorName, 3);
         if (w.kind == InputSignal::Kind::Unset) w = InputSignal::constant(glm::vec4(weightDefault), 1);
         if (c.kind == InputSignal::Kind::Unset) c = InputSignal::constant(glm::vec4(colorDefault, 1.0f), 3);
         if (w.isConstant()) {
             applyAffine(c, glm::vec4(glm::vec3(w.value.x), 1.0f), glm::vec4(0.0f));
-            colorSlot(slots_, colorName, c, factor, tex);
+            slot(c);
         } else if (c.isConstant() && w.kind == InputSignal::Kind::Texture && w.channel >= 0) {
             warnings_.push_back(fmt::format("<{}>: {} from a texture channel cannot tint {}; {} is used as 1",
                                             surface_.path.str(), weightName, colorName, weightName));
-            colorSlot(slots_, colorName, c, factor, tex);
+            slot(c);
         } else {
-            warnings_.push_back(fmt::format("<{}>: {} and {} both vary, which the renderer cannot hold; {} is used as 1",
-                                            surface_.path.str(), weightName, colorName, weightName));
-            colorSlot(slots_, colorName, c, factor, tex);
+            warnings_.push_back(
+                fmt::format("<{}>: {} and {} both vary, which the renderer cannot hold; {} is used as 1",
+                            surface_.path.str(), weightName, colorName, weightName));
+            slot(c);
         }
     }
 
@@ -55,8 +62,8 @@ public:
         for (const char* w : weights) {
             InputSignal s = in(w, 1);
             if (s.kind == InputSignal::Kind::Unset || (s.isConstant() && s.value.x == 0.0f)) continue;
-            warnings_.push_back(
-                fmt::format("<{}>: {} is not supported by the renderer; that lobe is left out", surface_.path.str(), w));
+            warnings_.push_back(fmt::format("<{}>: {} is not supported by the renderer; that lobe is left out",
+                                            surface_.path.str(), w));
         }
     }
 
@@ -68,7 +75,7 @@ public:
     void standardSurface() {
         scene::Material& m = out_.material;
         glm::vec3 base(0.8f);
-        weightedColor("base", 0.8f, "base_color", glm::vec3(1.0f), base, m.baseColorTexture);
+        weightedColor("base", 0.8f, "base_color", glm::vec3(1.0f), base, m.baseColorTexture, true);
         m.baseColorFactor = glm::vec4(base, 1.0f);
         m.metallicFactor = 0.0f;
         scalarSlot(slots_, "metalness", in("metalness", 1), m.metallicFactor, m.metallicTexture);
@@ -83,14 +90,14 @@ public:
         opacity(m, (o.r + o.g + o.b) / 3.0f);
         m.doubleSided = flag("thin_walled");
         normalSlot(slots_, "normal", in("normal", 3), m);
-        unsupported({"transmission", "subsurface", "sheen", "thin_film_thickness", "specular_anisotropy",
-                     "diffuse_roughness"});
+        unsupported(
+            {"transmission", "subsurface", "sheen", "thin_film_thickness", "specular_anisotropy", "diffuse_roughness"});
     }
 
     void openPbrSurface() {
         scene::Material& m = out_.material;
         glm::vec3 base(0.8f);
-        weightedColor("base_weight", 1.0f, "base_color", glm::vec3(0.8f), base, m.baseColorTexture);
+        weightedColor("base_weight", 1.0f, "base_color", glm::vec3(0.8f), base, m.baseColorTexture, true);
         m.baseColorFactor = glm::vec4(base, 1.0f);
         m.metallicFactor = 0.0f;
         scalarSlot(slots_, "base_metalness", in("base_metalness", 1), m.metallicFactor, m.metallicTexture);
@@ -111,15 +118,15 @@ public:
     void gltfPbr() {
         scene::Material& m = out_.material;
         glm::vec3 base(1.0f);
-        colorSlot(slots_, "base_color", in("base_color", 3), base, m.baseColorTexture);
+        baseColorSlot(slots_, "base_color", in("base_color", 3), base, m.baseColorTexture);
         m.metallicFactor = 1.0f;
         scalarSlot(slots_, "metallic", in("metallic", 1), m.metallicFactor, m.metallicTexture);
         m.roughnessFactor = 1.0f;
         scalarSlot(slots_, "roughness", in("roughness", 1), m.roughnessFactor, m.roughnessTexture);
         float occlusion = 1.0f;
         scalarSlot(slots_, "occlusion", in("occlusion", 1), occlusion, m.occlusionTexture);
-        m.ior = effectiveIor(constant("specular", 1.0f), color("specular_color", glm::vec3(1.0f)),
-                             constant("ior", 1.5f));
+        m.ior =
+            effectiveIor(constant("specular", 1.0f), color("specular_color", glm::vec3(1.0f)), constant("ior", 1.5f));
         foldCoat(m, constant("clearcoat", 0.0f), glm::vec3(1.0f), constant("clearcoat_roughness", 0.0f), 1.5f);
         glm::vec3 emissive(0.0f);
         colorSlot(slots_, "emissive", in("emissive", 3), emissive, m.emissiveTexture);
@@ -129,7 +136,9 @@ public:
         const float alpha = constant("alpha", 1.0f);
         m.baseColorFactor = glm::vec4(base, std::clamp(alpha, 0.0f, 1.0f));
         const int mode = int(constant("alpha_mode", 0.0f));
-        m.alphaMode = mode == 1 ? scene::AlphaMode::Mask : mode == 2 ? scene::AlphaMode::Blend : scene::AlphaMode::Opaque;
+        m.alphaMode = mode == 1   ? scene::AlphaMode::Mask
+                      : mode == 2 ? scene::AlphaMode::Blend
+                                  : scene::AlphaMode::Opaque;
         m.alphaCutoff = constant("alpha_cutoff", 0.5f);
         unsupported({"transmission", "sheen_roughness", "iridescence", "thickness"});
         if (color("sheen_color", glm::vec3(0.0f)) != glm::vec3(0.0f))
@@ -168,9 +177,12 @@ float effectiveIor(float weight, glm::vec3 tint, float ior) {
 void convertMtlxSurface(const Stage& stage, const Prim& surface, const std::string& id, MtlxNodeReader& nodes,
                         ConvertedMaterial& out, std::vector<std::string>& warnings) {
     Model model(stage, surface, nodes, out, warnings);
-    if (id.rfind("ND_standard_surface", 0) == 0) model.standardSurface();
-    else if (id == "ND_open_pbr_surface_surfaceshader") model.openPbrSurface();
-    else model.gltfPbr();
+    if (id.rfind("ND_standard_surface", 0) == 0)
+        model.standardSurface();
+    else if (id == "ND_open_pbr_surface_surfaceshader")
+        model.openPbrSurface();
+    else
+        model.gltfPbr();
 }
 
 }  // namespace heliograph::usd

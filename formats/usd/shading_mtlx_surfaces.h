@@ -7,11 +7,11 @@
 // ND_UsdPreviewSurface_surfaceshader is read by shading.cpp with the native UsdPreviewSurface.
 #pragma once
 
-#include "formats/usd/shading.h"
-#include "formats/usd/shading_mtlx_graph.h"
-
 #include <string>
 #include <vector>
+
+#include "formats/usd/shading.h"
+#include "formats/usd/shading_mtlx_graph.h"
 
 namespace heliograph::usd {
 

@@ -1,11 +1,11 @@
 #include "formats/usd/shading_network.h"
 
-#include "formats/usd/attributes.h"
-
 #include <fmt/format.h>
 
 #include <cmath>
 #include <filesystem>
+
+#include "formats/usd/attributes.h"
 
 namespace heliograph::usd {
 
@@ -23,7 +23,8 @@ ShadeSource follow(const Stage& stage, const Prim& prim, const std::string& attr
 }
 
 std::string mimeFor(const std::string& path) {
-    std::string ext = std::filesystem::path(path.back() == ']' ? path.substr(0, path.size() - 1) : path).extension().string();
+    std::string ext =
+        std::filesystem::path(path.back() == ']' ? path.substr(0, path.size() - 1) : path).extension().string();
     for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     if (ext == ".png") return "image/png";
     if (ext == ".jpg" || ext == ".jpeg") return "image/jpeg";
@@ -91,7 +92,7 @@ bool resolveTextureFile(const Stage& stage, const Prim& tex, const std::string& 
         }
         ref.bytes.assign(bytes->begin(), bytes->end());
     } else if (!stage.resolver().exists(resolved)) {
-        warnings.push_back(fmt::format("<{}>: texture {} not found; using the factor", tex.path.str(), resolved));
+        warnings.push_back(fmt::format("<{}>: texture {} not found; using the fallback", tex.path.str(), resolved));
         return false;
     }
     ref.path = resolved;
@@ -122,7 +123,8 @@ bool toLinearRec709(glm::vec3& c, const std::string& cs) {
     }
     if (cs == "g22_rec709" || cs == "g18_rec709") {
         const float g = cs == "g22_rec709" ? 2.2f : 1.8f;
-        c = glm::vec3(std::pow(std::max(c.r, 0.0f), g), std::pow(std::max(c.g, 0.0f), g), std::pow(std::max(c.b, 0.0f), g));
+        c = glm::vec3(std::pow(std::max(c.r, 0.0f), g), std::pow(std::max(c.g, 0.0f), g),
+                      std::pow(std::max(c.b, 0.0f), g));
         return true;
     }
     if (cs == "acescg" || cs == "lin_ap1" || cs == "lin_ap1_scene") {

@@ -4,14 +4,13 @@
 // MaterialX node reader.
 #pragma once
 
-#include "formats/scene.h"
-#include "formats/usd/stage.h"
-
 #include <glm/glm.hpp>
-
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "formats/scene.h"
+#include "formats/usd/stage.h"
 
 namespace heliograph::usd {
 
@@ -38,7 +37,8 @@ std::optional<glm::vec<N, float>> inputVec(const Stage& stage, const Prim& shade
 
 // Resolves the asset in `input` of `shader` (a texture node's file) into `ref`: the path, a
 // package member's bytes, the MIME type. False, with a warning naming the shader, when there is
-// no file or it does not exist. Throws InputError for a file outside the asset root.
+// no file or it does not exist (the caller then uses the node's fallback). Throws InputError
+// for a file outside the asset root.
 bool resolveTextureFile(const Stage& stage, const Prim& shader, const std::string& input, scene::TextureRef& ref,
                         std::vector<std::string>& warnings);
 

@@ -5,26 +5,25 @@
 // the reader warns and falls back.
 #pragma once
 
-#include "formats/scene.h"
-
 #include <glm/glm.hpp>
-
 #include <string>
+
+#include "formats/scene.h"
 
 namespace heliograph::usd {
 
 struct InputSignal {
     enum class Kind { Unset, Constant, Texture, Primvar, Texcoord };
     Kind kind = Kind::Unset;
-    int width = 1;                 // components of the value (float 1 ... color4 4)
-    glm::vec4 value{0.0f};         // Constant
-    scene::TextureRef texture;     // Texture: file, colour space, wrap, uv transform and set
-    int channel = -1;              // Texture / Primvar of width 1: the component read; -1: rgb(a)
-    glm::vec4 scale{1.0f};         // Texture / Primvar: value = source * scale + bias
+    int width = 1;              // components of the value (float 1 ... color4 4)
+    glm::vec4 value{0.0f};      // Constant
+    scene::TextureRef texture;  // Texture: file, colour space, wrap, uv transform and set
+    int channel = -1;           // Texture / Primvar of width 1: the component read; -1: rgb(a)
+    glm::vec4 scale{1.0f};      // Texture / Primvar: value = source * scale + bias
     glm::vec4 bias{0.0f};
-    std::string primvar;           // Primvar; Texcoord / Texture: the uv primvar ("" = the default)
-    scene::TextureTransform uv;    // Texcoord
-    bool normalMap = false;        // Texture decoded by a normal map node (scale 2, bias -1)
+    std::string primvar;         // Primvar; Texcoord / Texture: the uv primvar ("" = the default)
+    scene::TextureTransform uv;  // Texcoord
+    bool normalMap = false;      // Texture decoded by a normal map node (scale 2, bias -1)
     float normalScale = 1.0f;
 
     bool isConstant() const { return kind == Kind::Constant; }

@@ -24,10 +24,9 @@ float f0Of(float ior) {
     const float r = (ior - 1.0f) / (ior + 1.0f);
     return r * r;
 }
-}  // namespace
 
-bool colorSlot(SlotContext& c, const std::string& input, const InputSignal& s, glm::vec3& factor,
-               scene::TextureRef& tex) {
+bool colorInto(SlotContext& c, const std::string& input, const InputSignal& s, glm::vec3& factor,
+               scene::TextureRef& tex, bool primvarAllowed) {
     switch (s.kind) {
         case InputSignal::Kind::Unset:
             return true;
@@ -36,17 +35,22 @@ bool colorSlot(SlotContext& c, const std::string& input, const InputSignal& s, g
             return true;
         case InputSignal::Kind::Texture:
             if (s.channel >= 0) {
-                warn(c, input, "reads one channel of a texture as a colour, which the renderer cannot; the factor "
-                               "is used");
+                warn(c, input,
+                     "reads one channel of a texture as a colour, which the renderer cannot; the factor "
+                     "is used");
                 return false;
             }
             takeTexture(c, s, tex, -1);
             factor = glm::vec3(1.0f);
             return true;
         case InputSignal::Kind::Primvar:
-            if (input.find("iffuse") != std::string::npos || input.find("base_color") != std::string::npos) {
-                c.out.diffuseFromPrimvar = true;
+            if (primvarAllowed) {
+                c.out.colorPrimvar = s.primvar.empty() ? "displayColor" : s.primvar;
+                c.out.colorPrimvarFallback = glm::vec3(s.value);
+                c.out.material.vertexColor = true;
                 factor = glm::vec3(s.scale);
+                if (s.bias != glm::vec4(0.0f))
+                    warn(c, input, "adds an offset to a primvar, which the renderer cannot; the offset is left out");
                 return true;
             }
             break;
@@ -56,9 +60,19 @@ bool colorSlot(SlotContext& c, const std::string& input, const InputSignal& s, g
     warn(c, input, "is driven by a value the renderer cannot use for it; the factor is used");
     return false;
 }
+}  // namespace
 
-bool scalarSlot(SlotContext& c, const std::string& input, const InputSignal& s, float& factor,
-                scene::TextureRef& tex) {
+bool colorSlot(SlotContext& c, const std::string& input, const InputSignal& s, glm::vec3& factor,
+               scene::TextureRef& tex) {
+    return colorInto(c, input, s, factor, tex, false);
+}
+
+bool baseColorSlot(SlotContext& c, const std::string& input, const InputSignal& s, glm::vec3& factor,
+                   scene::TextureRef& tex) {
+    return colorInto(c, input, s, factor, tex, true);
+}
+
+bool scalarSlot(SlotContext& c, const std::string& input, const InputSignal& s, float& factor, scene::TextureRef& tex) {
     switch (s.kind) {
         case InputSignal::Kind::Unset:
             return true;

@@ -3,27 +3,30 @@
 // Shared by the UsdPreviewSurface reader and the MaterialX shading models.
 #pragma once
 
-#include "formats/usd/shading.h"
-#include "formats/usd/shading_signal.h"
-
 #include <string>
 #include <vector>
+
+#include "formats/usd/shading.h"
+#include "formats/usd/shading_signal.h"
 
 namespace heliograph::usd {
 
 struct SlotContext {
-    const Prim& surface;               // for warnings
-    ConvertedMaterial& out;            // the uv primvar and displayColor use are recorded here
+    const Prim& surface;     // for warnings
+    ConvertedMaterial& out;  // the uv and colour primvars are recorded here
     std::vector<std::string>& warnings;
 };
 
-// A colour input: a constant sets `factor`; a texture fills `tex` (factor 1); displayColor
-// sets out.diffuseFromPrimvar. Unset keeps `factor`. False when the signal was not usable.
+// A colour input: a constant sets `factor`; a texture fills `tex` (factor 1). Unset keeps
+// `factor`. False when the signal was not usable.
 bool colorSlot(SlotContext& c, const std::string& input, const InputSignal& s, glm::vec3& factor,
                scene::TextureRef& tex);
+// The base colour: as colorSlot, and a primvar (of any name) sets out.colorPrimvar and
+// material.vertexColor, the primvar's scale becoming the factor.
+bool baseColorSlot(SlotContext& c, const std::string& input, const InputSignal& s, glm::vec3& factor,
+                   scene::TextureRef& tex);
 // A scalar input: as colorSlot, the texture read through one channel.
-bool scalarSlot(SlotContext& c, const std::string& input, const InputSignal& s, float& factor,
-                scene::TextureRef& tex);
+bool scalarSlot(SlotContext& c, const std::string& input, const InputSignal& s, float& factor, scene::TextureRef& tex);
 // A scalar input that has no texture slot (ior, coat weight): constants only, else `fallback`
 // and a warning.
 float constantOnly(SlotContext& c, const std::string& input, const InputSignal& s, float fallback);

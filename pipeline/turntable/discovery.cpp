@@ -24,7 +24,7 @@ std::string lower(std::string s) {
 
 bool isLayerExtension(const fs::path& p) {
     std::string e = lower(p.extension().string());
-    return isSceneExtension(p) || e == ".usdc" || e == ".bin";
+    return isSceneExtension(p) || e == ".usdc" || e == ".bin" || e == ".mtlx";
 }
 
 bool isTextLayer(const fs::path& p) {

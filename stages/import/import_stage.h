@@ -21,7 +21,7 @@ public:
     ImportStage(std::filesystem::path path, std::vector<std::pair<std::string, std::string>> layers)
         : path_(std::move(path)), layers_(std::move(layers)) {}
     std::string name() const override { return "Import"; }
-    std::uint32_t version() const override { return 3; }  // 2: the summary is a typed SceneFacts; 3: MaterialX layers
+    std::uint32_t version() const override { return 4; }  // 2: typed SceneFacts; 3: MaterialX layers; 4: primvar readers, texture fallbacks
     const std::type_info& outputType() const override { return typeid(scene::Scene); }
     void describe(engine::KeyBuilder& key) const override;
     engine::Value run(const engine::Inputs&, engine::StageContext& ctx) const override;

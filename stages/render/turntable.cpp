@@ -293,7 +293,8 @@ void TurntableRenderer::Impl::setScene(const scene::Scene& scene, const RenderSe
             d.material = resolve(gm.ranges[r].material, inst.materialOverride);
             d.world = inst.worldTransform;
             const bool bound = d.material != defaultMaterial;
-            d.vertexColorMode = !gm.hasColors ? 0.0f : !bound ? 2.0f : gltf ? 1.0f : 0.0f;
+            d.vertexColorMode =
+                !gm.hasColors ? 0.0f : !bound ? 2.0f : gltf || materials[d.material].vertexColor ? 1.0f : 0.0f;
             d.doubleSided = gm.doubleSided || materials[d.material].doubleSided;
             d.blended = materials[d.material].alphaMode == scene::AlphaMode::Blend;
             d.masked = materials[d.material].alphaMode == scene::AlphaMode::Mask;

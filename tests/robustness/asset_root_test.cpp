@@ -133,15 +133,15 @@ TEST(AssetRoot, AssetRootOptionWidensIt) {
     expectOutsideRoot(l, {"--asset-root", (l.assets / "narrow").string()});
 }
 
-TEST(AssetRoot, MissingTextureFallsBackToTheFactorWithAWarning) {
+TEST(AssetRoot, MissingTextureFallsBackWithAWarning) {
     Layout l;
     l.write(texturedScene("textures/missing.png"));
     RunResult r = runHeliograph({"inspect", l.scene.string()});
     EXPECT_EQ(r.status, 0) << describe(r);
-    EXPECT_NE((r.out + r.err).find("not found; using the factor"), std::string::npos) << describe(r);
+    EXPECT_NE((r.out + r.err).find("not found; using the fallback"), std::string::npos) << describe(r);
     RunResult j = runHeliograph({"inspect", "--json", l.scene.string()});
     EXPECT_EQ(j.status, 0) << describe(j);
-    EXPECT_NE(j.out.find("missing.png not found; using the factor"), std::string::npos) << describe(j);
+    EXPECT_NE(j.out.find("missing.png not found; using the fallback"), std::string::npos) << describe(j);
 }
 
 TEST(AssetRoot, MissingDomeTextureIsAWarning) {

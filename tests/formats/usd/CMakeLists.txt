@@ -5,4 +5,5 @@ heliograph_test(usd_usdz_test SOURCES usd_usdz_test.cpp LIBS heliograph_usd LABE
 heliograph_test(usd_shared_assets_test SOURCES usd_shared_assets_test.cpp LIBS heliograph_usd LABELS unit)
 heliograph_test(usd_crate_test SOURCES usd_crate_test.cpp layer_compare.cpp usda_writer.cpp LIBS heliograph_usd LABELS unit)
 target_link_libraries(usd_crate_test PRIVATE PkgConfig::LZ4)
-heliograph_test(usd_mtlx_test SOURCES usd_mtlx_layer_test.cpp usd_mtlx_shading_test.cpp LIBS heliograph_usd LABELS unit)
+heliograph_test(usd_shading_test SOURCES usd_mtlx_layer_test.cpp usd_mtlx_shading_test.cpp usd_shading_inputs_test.cpp
+  LIBS heliograph_usd LABELS unit)

@@ -104,11 +104,13 @@ TEST(usdMtlxLayer, NodeGraphsAndGraphlessNodesAreReferencedIntoTheMaterial) {
     <input name="diffuseColor" type="color3" nodename="half"/>
   </UsdPreviewSurface>
   <surfacematerial name="M" type="material"><input name="surfaceshader" type="surfaceshader" nodename="S"/></surfacematerial>
-</materialx>)", "g.mtlx");
+</materialx>)",
+                               "g.mtlx");
     auto target = [&](const std::string& p) {
         const Spec* s = layer->spec(SdfPath(p));
-        return s && s->field("connectionPaths") ? s->field("connectionPaths")->listOp()->explicitItems.at(0).get<SdfPath>()->str()
-                                                : std::string("(none)");
+        return s && s->field("connectionPaths")
+                   ? s->field("connectionPaths")->listOp()->explicitItems.at(0).get<SdfPath>()->str()
+                   : std::string("(none)");
     };
     EXPECT_EQ(target("/MaterialX/Materials/M/S.inputs:normal"), "/MaterialX/Materials/M/NG.outputs:out_normal");
     EXPECT_EQ(target("/MaterialX/Materials/M/S.inputs:diffuseColor"),
@@ -173,7 +175,8 @@ TEST(usdMtlxLayer, LeftOutElementsAreWarningsNotFailures) {
   <material name="Old"><shaderref name="sr" node="standard_surface"/></material>
   <standard_surface name="S" type="surfaceshader"/>
   <surfacematerial name="M" type="material"><input name="surfaceshader" type="surfaceshader" nodename="S"/></surfacematerial>
-</materialx>)", "w.mtlx");
+</materialx>)",
+                               "w.mtlx");
     ASSERT_EQ(layer->warnings.size(), 3u);
     EXPECT_NE(layer->warnings[0].find("w.mtlx:2:"), std::string::npos) << layer->warnings[0];
     EXPECT_NE(layer->warnings[0].find("<look> 'lookA'"), std::string::npos) << layer->warnings[0];
@@ -195,9 +198,10 @@ TEST(usdMtlxLayer, BadDocumentsAreInputErrorsAtTheirLine) {
     expectError("<materialx>\n  <nodegraph name=\"a\">\n</materialx>\n", 3, "not a MaterialX document");
     expectError("<?xml version=\"1.0\"?>\n<usd/>\n", 2, "root element is <usd>");
     expectError("", 1, "not a MaterialX document");
-    expectError("<materialx>\n <constant name=\"a\" type=\"float\"/>\n <constant name=\"a\" type=\"float\"/>\n"
-                "</materialx>",
-                3, "duplicate MaterialX element name 'a'");
+    expectError(
+        "<materialx>\n <constant name=\"a\" type=\"float\"/>\n <constant name=\"a\" type=\"float\"/>\n"
+        "</materialx>",
+        3, "duplicate MaterialX element name 'a'");
 }
 
 TEST(usdMtlxLayer, FilePrefixAndChannelsArePresented) {
@@ -208,16 +212,22 @@ TEST(usdMtlxLayer, FilePrefixAndChannelsArePresented) {
     <input name="metalness" type="float" nodename="img" channels="g"/>
   </standard_surface>
   <surfacematerial name="M" type="material"><input name="surfaceshader" type="surfaceshader" nodename="S"/></surfacematerial>
-</materialx>)", "p.mtlx");
-    EXPECT_EQ(layer->spec(SdfPath("/MaterialX/NodeGraphs/img.inputs:file"))->field("default")->get<AssetPath>()->authored,
-              "tex/a.png");
-    EXPECT_EQ(layer->spec(SdfPath("/MaterialX/NodeGraphs/abs.inputs:file"))->field("default")->get<AssetPath>()->authored,
-              "/abs/b.png");
+</materialx>)",
+                               "p.mtlx");
+    EXPECT_EQ(
+        layer->spec(SdfPath("/MaterialX/NodeGraphs/img.inputs:file"))->field("default")->get<AssetPath>()->authored,
+        "tex/a.png");
+    EXPECT_EQ(
+        layer->spec(SdfPath("/MaterialX/NodeGraphs/abs.inputs:file"))->field("default")->get<AssetPath>()->authored,
+        "/abs/b.png");
     // channels="g" becomes a swizzle node between the image and the input.
     const Spec* metal = layer->spec(SdfPath("/MaterialX/Materials/M/S.inputs:metalness"));
     ASSERT_TRUE(metal && metal->field("connectionPaths"));
     const std::string via = metal->field("connectionPaths")->listOp()->explicitItems.at(0).get<SdfPath>()->str();
     EXPECT_EQ(via, "/MaterialX/Materials/M/S_metalness_channels.outputs:out");
-    EXPECT_EQ(layer->spec(SdfPath("/MaterialX/Materials/M/S_metalness_channels.info:id"))->field("default")->get<Token>()->str,
+    EXPECT_EQ(layer->spec(SdfPath("/MaterialX/Materials/M/S_metalness_channels.info:id"))
+                  ->field("default")
+                  ->get<Token>()
+                  ->str,
               "ND_swizzle_color3_float");
 }

@@ -202,12 +202,14 @@ TEST(usdMtlxShading, WhatDoesNotFoldIsAWarningNamingTheNode) {
   <image name="b" type="color3"><input name="file" type="filename" value="tex.png"/></image>
   <multiply name="ab" type="color3"><input name="in1" type="color3" nodename="a"/>
     <input name="in2" type="color3" nodename="b"/></multiply>
-  <noise2d name="n" type="float"/>)" + surface("standard_surface", R"(
+  <noise2d name="n" type="float"/>)" +
+                                    surface("standard_surface", R"(
       <input name="base_color" type="color3" nodename="ab"/>
       <input name="specular_roughness" type="float" nodename="n"/>)"));
     ASSERT_EQ(s.materials.size(), 1u);
     EXPECT_TRUE(warned(s, "/Looks/M/NodeGraphs/ab>: multiply of two varying values")) << allWarnings(s);
-    EXPECT_TRUE(warned(s, "/Looks/M/NodeGraphs/n>: MaterialX node ND_noise2d_float is not supported")) << allWarnings(s);
+    EXPECT_TRUE(warned(s, "/Looks/M/NodeGraphs/n>: MaterialX node ND_noise2d_float is not supported"))
+        << allWarnings(s);
     // The fallbacks: in1 alone, and the input's default.
     EXPECT_TRUE(s.materials[0].baseColorTexture.valid());
     EXPECT_NEAR(s.materials[0].roughnessFactor, 0.2f, 1e-6);

@@ -1,5 +1,5 @@
 heliograph_test(heliograph_render_tests
-  SOURCES render_test.cpp visibility_test.cpp backface_clusters_test.cpp energy_compensation_test.cpp masked_shadow_test.cpp area_light_test.cpp display_encode_test.cpp shadow_casters_test.cpp test_scenes.cpp
+  SOURCES render_test.cpp light_units_test.cpp visibility_test.cpp backface_clusters_test.cpp energy_compensation_test.cpp masked_shadow_test.cpp area_light_test.cpp display_encode_test.cpp shadow_casters_test.cpp test_scenes.cpp
   LIBS heliograph_gpu_test_support heliograph_render heliograph_bake heliograph_image
   LABELS gpu)
 
