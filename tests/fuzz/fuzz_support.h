@@ -36,6 +36,7 @@ int usdc(const std::uint8_t* data, std::size_t size);
 int gltf(const std::uint8_t* data, std::size_t size);
 int latlong(const std::uint8_t* data, std::size_t size);
 int ktx2(const std::uint8_t* data, std::size_t size);
+int mtlx(const std::uint8_t* data, std::size_t size);
 
 }  // namespace heliograph::fuzz
 

@@ -5,7 +5,7 @@
 # (the crashing input is kept under the work directory: copy it into regressions/<target>/).
 #
 # usage: tests/fuzz/run_fuzzers.sh [SECONDS_PER_TARGET (20)] [TARGET...]
-#   targets: usda usdz usdc gltf latlong ktx2 (default: all)
+#   targets: usda usdz usdc gltf latlong ktx2 mtlx (default: all)
 #   env: HELIOGRAPH_FUZZ_WORK  work directory (default build-fuzz/fuzz-work; corpora grow there)
 #        HELIOGRAPH_SHARED_DIR shared/ folder (default ../shared next to the repository)
 #        HELIOGRAPH_FUZZ_NO_BUILD=1  skip the configure/build step
@@ -16,7 +16,7 @@ root=$(pwd)
 seconds=${1:-20}
 shift || true
 targets=("$@")
-((${#targets[@]})) || targets=(usda usdz usdc gltf latlong ktx2)
+((${#targets[@]})) || targets=(usda usdz usdc gltf latlong ktx2 mtlx)
 build=$root/build-fuzz
 work=${HELIOGRAPH_FUZZ_WORK:-$build/fuzz-work}
 shared=${HELIOGRAPH_SHARED_DIR:-$root/../shared}
@@ -52,10 +52,11 @@ seed usdc 65536 "$shared"/assets/usd/**/*.usdc "$shared"/assets/usd/crate/**/*.u
 seed gltf 65536 "$root"/tests/data/**/*.gltf "$shared"/assets/gltf/**/*.glb "$shared"/assets/gltf/**/*.gltf
 seed latlong 262144 "$root"/tests/data/**/*.exr "$root"/tests/data/**/*.hdr
 seed ktx2 262144 "$root"/tests/data/**/*.ktx2
+seed mtlx 65536 "$root"/tests/data/**/*.mtlx "$shared"/assets/usd/**/*.mtlx
 shopt -u globstar nullglob
 
-declare -A maxlen=([usda]=65536 [usdz]=262144 [usdc]=65536 [gltf]=65536 [latlong]=262144 [ktx2]=65536)
-declare -A dict=([usda]=usda.dict [gltf]=gltf.dict)
+declare -A maxlen=([usda]=65536 [usdz]=262144 [usdc]=65536 [gltf]=65536 [latlong]=262144 [ktx2]=65536 [mtlx]=65536)
+declare -A dict=([usda]=usda.dict [gltf]=gltf.dict [mtlx]=mtlx.dict)
 status=0
 summary=()
 for t in "${targets[@]}"; do

@@ -49,7 +49,7 @@ TEST_P(FuzzRegression, EveryRegressionInputIsRefusedOrAccepted) {
 INSTANTIATE_TEST_SUITE_P(Robustness, FuzzRegression,
                          ::testing::Values(Target{"usda", &fuzz::usda}, Target{"usdz", &fuzz::usdz}, Target{"usdc", &fuzz::usdc},
                                            Target{"gltf", &fuzz::gltf}, Target{"latlong", &fuzz::latlong},
-                                           Target{"ktx2", &fuzz::ktx2}),
+                                           Target{"ktx2", &fuzz::ktx2}, Target{"mtlx", &fuzz::mtlx}),
                          [](const auto& info) { return info.param.name; });
 
 // The harnesses' own seeds (what run_fuzzers.sh starts from) go through cleanly too.
@@ -59,6 +59,19 @@ TEST(FuzzRegressionSeeds, HonestInputsPass) {
     replay({"usdz", &fuzz::usdz}, "package", usdzArchive({{"root.usda", usda("def Sphere \"S\" {\n}\n")}}));
     replay({"gltf", &fuzz::gltf}, "triangle", triangleGlb({0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 1, 2}).bytes());
     replay({"latlong", &fuzz::latlong}, "hdr", hdrImage(16, 8));
+    replay({"mtlx", &fuzz::mtlx}, "standard_surface",
+           "<materialx version=\"1.39\"><image name=\"i\" type=\"color3\"><input name=\"file\" type=\"filename\" "
+           "value=\"t.png\"/></image><standard_surface name=\"s\" type=\"surfaceshader\"><input "
+           "name=\"base_color\" type=\"color3\" nodename=\"i\"/></standard_surface><surfacematerial name=\"m\" "
+           "type=\"material\"><input name=\"surfaceshader\" type=\"surfaceshader\" nodename=\"s\"/>"
+           "</surfacematerial></materialx>");
+    // Two nodes feeding each other: the graph reader must stop, not recurse forever.
+    replay({"mtlx", &fuzz::mtlx}, "cycle",
+           "<materialx><multiply name=\"a\" type=\"float\"><input name=\"in1\" type=\"float\" nodename=\"b\"/>"
+           "</multiply><multiply name=\"b\" type=\"float\"><input name=\"in1\" type=\"float\" nodename=\"a\"/>"
+           "</multiply><gltf_pbr name=\"s\" type=\"surfaceshader\"><input name=\"metallic\" type=\"float\" "
+           "nodename=\"a\"/></gltf_pbr><surfacematerial name=\"m\" type=\"material\"><input name=\"surfaceshader\" "
+           "type=\"surfaceshader\" nodename=\"s\"/></surfacematerial></materialx>");
 }
 
 }  // namespace

@@ -1,0 +1,51 @@
+// A MaterialX document through the reader that presents it as a USD layer (in memory), then,
+// when it reads, composed under a fixed usda layer that references its /MaterialX/Materials and
+// binds a sphere to each material (at most 16), and imported: the shading models and the node
+// graph folding run on whatever the document connects, cycles and type mismatches included.
+// The asset root is the scratch directory, so a document cannot make the fuzzer read the rest
+// of the machine through a filename.
+#include <fmt/format.h>
+
+#include "formats/usd/import.h"
+#include "formats/usd/mtlx_layer.h"
+#include "formats/usd/stage.h"
+#include "pipeline/core/error.h"
+#include "tests/fuzz/fuzz_support.h"
+
+namespace heliograph::fuzz {
+
+int mtlx(const std::uint8_t* data, std::size_t size) {
+    const std::string_view text = asText(data, size);
+    std::shared_ptr<usd::Layer> layer;
+    try {
+        layer = usd::readMtlxLayer(text, "fuzz.mtlx");
+    } catch (const InputError&) {
+        return 0;
+    }
+    std::string root = "#usda 1.0\ndef Scope \"Looks\" ( references = @./fuzz.mtlx@</MaterialX/Materials> ) {}\n";
+    if (const usd::Spec* materials = layer->spec(usd::SdfPath("/MaterialX/Materials"))) {
+        int n = 0;
+        for (const std::string& name : materials->primChildren) {
+            if (++n > 16) break;
+            root += fmt::format(
+                "def Sphere \"S{}\" ( prepend apiSchemas = [\"MaterialBindingAPI\"] ) "
+                "{{ rel material:binding = </Looks/{}> }}\n",
+                n, name);
+        }
+    }
+    try {
+        writeScratch("fuzz.mtlx", text);
+        const auto path = writeScratch("root.usda", root);
+        usd::StageOptions options;
+        options.assetRoot = scratch().string();
+        auto stage = usd::Stage::open(path.string(), options);
+        scene::Scene s = usd::importStage(*stage);
+        (void)s;
+    } catch (const InputError&) {
+    }
+    return 0;
+}
+
+}  // namespace heliograph::fuzz
+
+HELIOGRAPH_FUZZ_ENTRY(mtlx)
