@@ -5,6 +5,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <unordered_map>
@@ -78,21 +79,37 @@ scene::TriangleMesh triangulateCage(const Cage& cage, const RefineOptions& optio
                 cornerVertex[cage.faceStart[f] + k] =
                     static_cast<std::uint32_t>(m.faceVertexIndices[cage.authoredCorner(f, k)]);
     } else {
-        std::unordered_map<Key, std::uint32_t, KeyHash> vertexOf;
-        vertexOf.reserve(static_cast<std::size_t>(cage.numCorners));
+        auto keyOf = [&](int f, int c, int p) {
+            Key key;
+            key.fill(-1);
+            key[0] = p;
+            if (faceted) key[1] = f;
+            for (std::size_t i = 0; i < attrs.size(); ++i) key[2 + i] = attrs[i].valueIndex(attrs[i].element(f, c, p));
+            return key;
+        };
+        std::unordered_map<Key, std::uint32_t, KeyHash> vertexOf;  // shared across faces (not faceted)
+        std::vector<Key> faceKeys;  // faceted: keys name their face, so only a face's own corners match
+        if (!faceted) vertexOf.reserve(static_cast<std::size_t>(cage.numCorners));
+        sources.reserve(static_cast<std::size_t>(faceted ? cage.numCorners : cage.numPoints));
         for (int f = 0; f < cage.numFaces; ++f) {
+            const std::uint32_t faceFirst = static_cast<std::uint32_t>(sources.size());
+            faceKeys.clear();
             for (int k = 0; k < cage.faceSize(f); ++k) {
                 const int c = cage.authoredCorner(f, k);
                 const int p = m.faceVertexIndices[c];
-                Key key;
-                key.fill(-1);
-                key[0] = p;
-                if (faceted) key[1] = f;
-                for (std::size_t i = 0; i < attrs.size(); ++i)
-                    key[2 + i] = attrs[i].valueIndex(attrs[i].element(f, c, p));
-                auto [it, inserted] = vertexOf.try_emplace(key, static_cast<std::uint32_t>(sources.size()));
-                if (inserted) sources.push_back({f, c, p});
-                cornerVertex[cage.faceStart[f] + k] = it->second;
+                const Key key = keyOf(f, c, p);
+                std::uint32_t v = static_cast<std::uint32_t>(sources.size());
+                if (faceted) {
+                    auto same = std::find(faceKeys.begin(), faceKeys.end(), key);
+                    if (same != faceKeys.end()) v = faceFirst + std::uint32_t(same - faceKeys.begin());
+                } else if (auto [it, inserted] = vertexOf.try_emplace(key, v); !inserted) {
+                    v = it->second;
+                }
+                if (v == sources.size()) {
+                    sources.push_back({f, c, p});
+                    if (faceted) faceKeys.push_back(key);
+                }
+                cornerVertex[cage.faceStart[f] + k] = v;
             }
         }
     }
