@@ -13,7 +13,9 @@
 namespace heliograph::scene {
 
 // The layout's version: part of the magic, and of every key whose artifact holds a scene.
-inline constexpr int kSceneCodecVersion = 4;  // 3: TextureRef::colorSpace, Light::normalize; 4: Material::vertexColor
+// 3: TextureRef::colorSpace, Light::normalize; 4: Material::vertexColor; 5: glTF materials set
+// vertexColor (the renderer no longer reads the file's extension), so cached glTF imports redo.
+inline constexpr int kSceneCodecVersion = 5;
 
 std::vector<std::uint8_t> encodeScene(const Scene& scene);
 // Throws std::runtime_error for truncated, oversized or foreign data.

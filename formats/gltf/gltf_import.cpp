@@ -282,6 +282,7 @@ int importPrimitive(Context& ctx, int meshIndex, int primIndex, int& defaultMate
             def.baseColorFactor = glm::vec4(1.0f);
             def.metallicFactor = 1.0f;
             def.roughnessFactor = 1.0f;
+            def.vertexColor = true;
             defaultMaterial = static_cast<int>(ctx.scene->materials.size());
             ctx.scene->materials.push_back(def);
         }

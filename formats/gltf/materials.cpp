@@ -152,6 +152,7 @@ void importMaterials(Context& ctx) {
                                                  : scene::AlphaMode::Opaque;
         mat.alphaCutoff = static_cast<float>(g.alphaCutoff);
         mat.doubleSided = g.doubleSided;
+        mat.vertexColor = true;  // COLOR_0 multiplies the base colour (glTF 2.0)
 
         mat.baseColorTexture = textureRef(ctx, pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord,
                                           pbr.baseColorTexture.extensions, what + " baseColorTexture");

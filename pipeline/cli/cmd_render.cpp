@@ -288,7 +288,7 @@ Command registerRender(CLI::App& app) {
                 {"height", s.height},
                 {"msaa", renderer.effectiveMsaa(s.msaa)},
                 {"shading", a->shading},
-                {"main_pass", renderer.mainPass()},
+                {"main_pass", render::describe(renderer.mainPass(s))},
                 {"complexity", s.complexity},
                 {"frames", frames},
                 {"timings",

@@ -1,14 +1,12 @@
 #include "stages/render/gpu_scene.h"
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
 #include <functional>
 
-#include "formats/image/image_reader.h"
+#include "stages/render/texture_decode.h"
 #include "pipeline/core/error.h"
 #include "pipeline/gpu/compute.h"
 #include "pipeline/gpu/vk_check.h"
@@ -16,14 +14,6 @@
 namespace heliograph::render {
 
 namespace {
-
-template <typename T>
-std::unique_ptr<gpu::Buffer> makeBuffer(const std::shared_ptr<const gpu::Device>& device, const std::vector<T>& data,
-                                        VkBufferUsageFlags usage) {
-    auto b = std::make_unique<gpu::Buffer>(device, std::max<VkDeviceSize>(sizeof(T) * data.size(), 16), usage);
-    b->write(std::span<const T>(data));
-    return b;
-}
 
 void fillNormals(scene::TriangleMesh& m) {
     m.normals.assign(m.positions.size(), glm::vec3(0.0f));
@@ -36,114 +26,75 @@ void fillNormals(scene::TriangleMesh& m) {
     for (auto& n : m.normals) n = glm::length(n) > 0.0f ? glm::normalize(n) : glm::vec3(0, 0, 1);
 }
 
+// Mesh m's vertices and indices into the mapped buffers at g's bases, and g's bounds, ranges
+// and clusters from them.
+void writeMesh(scene::TriangleMesh& m, GpuMesh& g, glm::vec3* positions, VertexAttributes* attributes,
+               std::uint32_t* indices) {
+    const std::size_t n = m.positions.size();
+    if (m.normals.size() != n) fillNormals(m);
+    glm::dvec3 lo(1e300), hi(-1e300);
+    for (std::size_t i = 0; i < n; ++i) {
+        attributes[i] = {.normal = m.normals[i],
+                         .uv = i < m.uvs.size() ? m.uvs[i] : glm::vec2(0.0f),
+                         .tangent = i < m.tangents.size() ? m.tangents[i] : glm::vec4(0.0f),
+                         .color = i < m.colors.size() ? m.colors[i] : glm::vec4(1.0f)};
+        const glm::dvec3 p(m.positions[i]);
+        if (std::isfinite(p.x + p.y + p.z)) lo = glm::min(lo, p), hi = glm::max(hi, p);
+    }
+    const bool bounded = lo.x <= hi.x;
+    g.center = bounded ? (lo + hi) * 0.5 : glm::dvec3(0.0);
+    g.lo = bounded ? lo : glm::dvec3(0.0);
+    g.hi = bounded ? hi : glm::dvec3(0.0);
+    std::copy(m.positions.begin(), m.positions.end(), positions);
+    std::copy(m.indices.begin(), m.indices.end(), indices);
+    g.ranges = m.ranges;
+    if (g.ranges.empty() && !m.indices.empty()) g.ranges.push_back({0, static_cast<std::uint32_t>(m.indices.size()), -1});
+    for (const auto& r : g.ranges)
+        g.clusters.push_back(buildClusters(m.positions, std::span(m.indices).subspan(r.firstIndex, r.indexCount)));
+    g.vertexCount = static_cast<std::uint32_t>(n);
+    g.triangleCount = m.indices.size() / 3;
+    g.hasColors = !m.colors.empty();
+    g.doubleSided = m.doubleSided;
+}
+
 }  // namespace
 
-std::vector<GpuMesh> uploadMeshes(std::shared_ptr<const gpu::Device> device, std::vector<scene::TriangleMesh> meshes,
-                                  VkBufferUsageFlags extraUsage) {
+UploadedMeshes uploadMeshes(std::shared_ptr<const gpu::Device> device, std::vector<scene::TriangleMesh> meshes,
+                            VkBufferUsageFlags extraUsage) {
+    // Sizes first: each mesh is written straight into the (host-visible) buffers and then freed,
+    // so the scene is never held twice on the host (a 10^7-triangle mesh is ~1.4 GB of buffers).
+    std::size_t vertices = 0, indices = 0;
+    for (const scene::TriangleMesh& m : meshes) vertices += m.positions.size(), indices += m.indices.size();
+    auto buffer = [&](VkDeviceSize bytes, VkBufferUsageFlags usage) {
+        return std::make_shared<gpu::Buffer>(device, std::max<VkDeviceSize>(bytes, 16), usage | extraUsage);
+    };
+    MeshBuffers buffers{buffer(sizeof(glm::vec3) * vertices, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT),
+                        buffer(sizeof(VertexAttributes) * vertices, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT),
+                        buffer(sizeof(std::uint32_t) * indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT)};
+    auto* positions = static_cast<glm::vec3*>(buffers.positions->mapped());
+    auto* attributes = static_cast<VertexAttributes*>(buffers.attributes->mapped());
+    auto* indexData = static_cast<std::uint32_t*>(buffers.indices->mapped());
     std::vector<GpuMesh> out(meshes.size());
-    std::vector<glm::vec3> positions;
-    std::vector<VertexAttributes> attrs;
-    std::vector<std::uint32_t> indices;
+    std::uint32_t vertexBase = 0, indexBase = 0;
     for (std::size_t k = 0; k < meshes.size(); ++k) {
-        scene::TriangleMesh& m = meshes[k];
         GpuMesh& g = out[k];
-        const std::size_t n = m.positions.size();
-        if (m.normals.size() != n) fillNormals(m);
-        g.vertexBase = static_cast<std::uint32_t>(positions.size());
-        g.indexBase = static_cast<std::uint32_t>(indices.size());
-        glm::dvec3 lo(1e300), hi(-1e300);
-        for (std::size_t i = 0; i < n; ++i) {
-            VertexAttributes a;
-            a.normal = m.normals[i];
-            a.uv = i < m.uvs.size() ? m.uvs[i] : glm::vec2(0.0f);
-            a.tangent = i < m.tangents.size() ? m.tangents[i] : glm::vec4(0.0f);
-            a.color = i < m.colors.size() ? m.colors[i] : glm::vec4(1.0f);
-            attrs.push_back(a);
-            lo = glm::min(lo, glm::dvec3(m.positions[i]));
-            hi = glm::max(hi, glm::dvec3(m.positions[i]));
-        }
-        g.center = n ? (lo + hi) * 0.5 : glm::dvec3(0.0);
-        g.lo = n ? lo : glm::dvec3(0.0);
-        g.hi = n ? hi : glm::dvec3(0.0);
-        positions.insert(positions.end(), m.positions.begin(), m.positions.end());
-        indices.insert(indices.end(), m.indices.begin(), m.indices.end());
-        g.ranges = m.ranges;
-        if (g.ranges.empty() && !m.indices.empty())
-            g.ranges.push_back({0, static_cast<std::uint32_t>(m.indices.size()), -1});
-        for (const auto& r : g.ranges)
-            g.clusters.push_back(buildClusters(m.positions, std::span(m.indices).subspan(r.firstIndex, r.indexCount)));
-        g.vertexCount = static_cast<std::uint32_t>(n);
-        g.triangleCount = m.indices.size() / 3;
-        g.hasColors = !m.colors.empty();
-        g.doubleSided = m.doubleSided;
-        m = scene::TriangleMesh{};  // the copy above is the only one kept on the host until upload
+        g.buffers = buffers;
+        g.vertexBase = vertexBase, g.indexBase = indexBase;
+        writeMesh(meshes[k], g, positions + vertexBase, attributes + vertexBase, indexData + indexBase);
+        vertexBase += g.vertexCount;
+        indexBase += std::uint32_t(3 * g.triangleCount);
+        meshes[k] = scene::TriangleMesh{};
     }
-    std::shared_ptr<gpu::Buffer> p = makeBuffer(device, positions, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | extraUsage);
-    std::shared_ptr<gpu::Buffer> a = makeBuffer(device, attrs, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | extraUsage);
-    std::shared_ptr<gpu::Buffer> i = makeBuffer(device, indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT | extraUsage);
-    for (GpuMesh& g : out) g.positions = p, g.attributes = a, g.indices = i;
-    return out;
+    return {std::move(out), std::move(buffers)};
 }
 
 GpuMesh uploadMesh(std::shared_ptr<const gpu::Device> device, scene::TriangleMesh m) {
     std::vector<scene::TriangleMesh> one;
     one.push_back(std::move(m));
-    return std::move(uploadMeshes(std::move(device), std::move(one), 0).front());
+    return std::move(uploadMeshes(std::move(device), std::move(one), 0).meshes.front());
 }
 
 // ---------------------------------------------------------------------------------------------
-
-namespace {
-
-std::string extensionFor(const scene::TextureRef& ref) {
-    if (ref.mimeType == "image/png") return ".png";
-    if (ref.mimeType == "image/jpeg") return ".jpg";
-    if (ref.mimeType == "image/webp") return ".webp";
-    std::string p = ref.path;
-    if (auto b = p.rfind(']'); b != std::string::npos && b + 1 == p.size()) p.pop_back();  // "pkg.usdz[a/b.png]"
-    auto dot = p.rfind('.');
-    return dot == std::string::npos ? ".png" : p.substr(dot);
-}
-
-image::FloatImage decodeBytes(const scene::TextureRef& ref) {
-    OIIO::Filesystem::IOMemReader mem(const_cast<std::uint8_t*>(ref.bytes.data()), ref.bytes.size());
-    std::string name = "embedded" + extensionFor(ref);
-    auto in = OIIO::ImageInput::open(name, nullptr, &mem);
-    if (!in) throw InputError(ref.path.empty() ? name : ref.path, "cannot decode embedded image: " + OIIO::geterror());
-    const OIIO::ImageSpec& spec = in->spec();
-    image::FloatImage img;
-    img.width = spec.width, img.height = spec.height, img.channels = std::min(spec.nchannels, 4);
-    if (img.width <= 0 || img.height <= 0 || img.width > 16384 || img.height > 16384)
-        throw InputError(ref.path.empty() ? name : ref.path, "embedded image has an unusable size");
-    img.pixels.resize(std::size_t(img.width) * img.height * img.channels);
-    if (!in->read_image(0, 0, 0, img.channels, OIIO::TypeDesc::FLOAT, img.pixels.data()) || in->has_error())
-        throw InputError(ref.path.empty() ? name : ref.path, "cannot decode embedded image: " + in->geterror());
-    return img;
-}
-
-}  // namespace
-
-DecodedImage decodeTexture(const scene::TextureRef& ref) {
-    image::FloatImage img = ref.bytes.empty() ? image::readImage(ref.path) : decodeBytes(ref);
-    DecodedImage d;
-    d.width = static_cast<std::uint32_t>(img.width);
-    d.height = static_cast<std::uint32_t>(img.height);
-    d.rgba8.resize(std::size_t(d.width) * d.height * 4);
-    const int ch = img.channels;
-    auto q = [](float v) { return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); };
-    for (std::size_t i = 0, n = std::size_t(d.width) * d.height; i < n; ++i) {
-        const float* p = img.pixels.data() + i * ch;
-        std::uint8_t* o = d.rgba8.data() + i * 4;
-        if (ch <= 2) {
-            o[0] = o[1] = o[2] = q(p[0]);
-            o[3] = ch == 2 ? q(p[1]) : 255;
-        } else {
-            o[0] = q(p[0]), o[1] = q(p[1]), o[2] = q(p[2]);
-            o[3] = ch == 4 ? q(p[3]) : 255;
-        }
-    }
-    return d;
-}
 
 // ---------------------------------------------------------------------------------------------
 
@@ -236,7 +187,14 @@ const GpuTexture* TextureCache::get(const scene::TextureRef& ref, std::vector<st
         if (k.rfind(imageKey + "|", 0) == 0) tex = t->texture;
     if (!tex) {
         try {
-            DecodedImage img = decodeTexture(ref);
+            const std::uint32_t maxSide =
+                std::min(kMaxTextureSide, device_->properties().limits.maxImageDimension2D);
+            DecodedImage img = decodeTexture(ref, maxSide);
+            if (img.width != img.sourceWidth || img.height != img.sourceHeight)
+                warnings.push_back(fmt::format("texture {} ({}x{}) is reduced to {}x{} for rendering (at most {} "
+                                               "texels a side)",
+                                               ref.path.empty() ? std::string("(embedded)") : ref.path,
+                                               img.sourceWidth, img.sourceHeight, img.width, img.height, maxSide));
             tex = upload(img.rgba8, img.width, img.height, ref.srgb);
         } catch (const InputError& e) {
             warnings.push_back(fmt::format("texture {} is unusable ({}); the material uses its factor instead",

@@ -25,12 +25,16 @@ struct VertexAttributes {
 };
 static_assert(sizeof(VertexAttributes) == 52);  // 3+2+4+4 floats
 
-// A mesh's place in vertex and index buffers that several meshes may share (uploadMeshes): its
-// vertices start at vertexBase, its indices (relative to vertexBase) at indexBase.
+// Vertex and index buffers that several meshes may share (uploadMeshes).
+struct MeshBuffers {
+    std::shared_ptr<gpu::Buffer> positions;   // vec3 a vertex
+    std::shared_ptr<gpu::Buffer> attributes;  // VertexAttributes a vertex
+    std::shared_ptr<gpu::Buffer> indices;     // uint32, relative to a mesh's vertexBase
+};
+
+// A mesh's place in its buffers: its vertices start at vertexBase, its indices at indexBase.
 struct GpuMesh {
-    std::shared_ptr<gpu::Buffer> positions;
-    std::shared_ptr<gpu::Buffer> attributes;
-    std::shared_ptr<gpu::Buffer> indices;
+    MeshBuffers buffers;
     std::uint32_t vertexBase = 0, indexBase = 0;
     std::vector<scene::TriangleMesh::Range> ranges;
     std::vector<std::vector<TriangleCluster>> clusters;  // per range (backface_clusters.h)
@@ -48,8 +52,13 @@ GpuMesh uploadMesh(std::shared_ptr<const gpu::Device> device, scene::TriangleMes
 // The same for several meshes into one position, one attribute and one index buffer, so a
 // compute pass can fetch any drawn triangle's vertices (the visibility buffer's shading);
 // `extraUsage` is added to each buffer's usage (VK_BUFFER_USAGE_STORAGE_BUFFER_BIT for that).
-std::vector<GpuMesh> uploadMeshes(std::shared_ptr<const gpu::Device> device, std::vector<scene::TriangleMesh> meshes,
-                                  VkBufferUsageFlags extraUsage);
+// The buffers exist (16 bytes at least) even for no meshes, so a pass can always bind them.
+struct UploadedMeshes {
+    std::vector<GpuMesh> meshes;
+    MeshBuffers buffers;
+};
+UploadedMeshes uploadMeshes(std::shared_ptr<const gpu::Device> device, std::vector<scene::TriangleMesh> meshes,
+                            VkBufferUsageFlags extraUsage);
 
 // One decoded image in a sampler-ready form (RGBA8, sRGB or linear, full mip chain).
 struct GpuTexture {
@@ -82,13 +91,5 @@ private:
     std::map<std::pair<int, int>, VkSampler> samplers_;
     std::shared_ptr<const gpu::Texture> white_;
 };
-
-// Decodes an image file or embedded bytes into RGBA8 (grey replicated, alpha 1 when absent).
-// Throws InputError when it cannot be read.
-struct DecodedImage {
-    std::uint32_t width = 0, height = 0;
-    std::vector<std::uint8_t> rgba8;
-};
-DecodedImage decodeTexture(const scene::TextureRef& ref);
 
 }  // namespace heliograph::render

@@ -46,4 +46,16 @@ double shadowTexelWorld(double sphereRadius, std::uint32_t mapSize) {
     return 2.0 * sphereRadius * 1.02 / std::max(1u, mapSize);
 }
 
+std::map<int, double> casterTolerances(const scene::Scene& scene, double sphereRadius, std::uint32_t mapSize) {
+    std::map<int, double> tolerance;
+    for (const auto& inst : scene.instances) {
+        const glm::dmat3 m(inst.worldTransform);
+        const double scale = std::max({glm::length(m[0]), glm::length(m[1]), glm::length(m[2]), 1e-300});
+        const double t = kShadowCasterTexels * shadowTexelWorld(sphereRadius, mapSize) / scale;
+        auto [it, fresh] = tolerance.emplace(inst.mesh, t);
+        if (!fresh) it->second = std::min(it->second, t);
+    }
+    return tolerance;
+}
+
 }  // namespace heliograph::render

@@ -8,6 +8,7 @@
 #include "formats/scene.h"
 #include "stages/subdivide/refine.h"
 
+#include <map>
 #include <optional>
 
 namespace heliograph::render {
@@ -30,5 +31,9 @@ std::optional<scene::TriangleMesh> coarserShadowCaster(const scene::Mesh& cage, 
 // texel, well inside the 1.5-texel normal offset of the shadow test.
 double shadowTexelWorld(double sphereRadius, std::uint32_t mapSize);
 inline constexpr double kShadowCasterTexels = 0.25;
+
+// Each instanced mesh's caster tolerance (kShadowCasterTexels of a `mapSize` map over the
+// bounding sphere) in the mesh's own units at the largest scale any instance gives it.
+std::map<int, double> casterTolerances(const scene::Scene& scene, double sphereRadius, std::uint32_t mapSize);
 
 }  // namespace heliograph::render

@@ -2,7 +2,9 @@
 // one shadow map for the key directional light, image-based lighting exactly as the seed writes
 // it). The renderer refines and uploads a scene once (setScene) and then renders any frame of the
 // turntable (renderFrame); frame i of n turns by 360 i / n about the stage's up axis, so frame n
-// is frame 0 and the loop is seamless.
+// is frame 0 and the loop is seamless. This is the header a caller needs; the rest of
+// stages/render is the renderer's own (one concern a file: render_device, scene_upload,
+// draw_list, material_sets, shadow_pass, main_pass, visibility_pass, frame_targets, frame_loop).
 //
 // Lighting decisions (documented here once):
 //  - keyLight: when the scene has no direct lights of its own (DistantLight, SphereLight, glTF
@@ -19,8 +21,9 @@
 //    Off (--shading seed), the IBL is the seed's split sum term for term.
 //  - No environment: a constant ambient colour times the base colour (the old behaviour; these
 //    images do not depend on any IBL code and are golden-tested byte for byte).
-//  - Vertex colours multiply the base colour for glTF scenes, and for any mesh with no material
-//    bound (USD's displayColor fallback); a bound USD material ignores displayColor.
+//  - Vertex colours enter the base colour as the bound material says (scene::Material::
+//    vertexColor: glTF's COLOR_0, a USD primvar reader on the base colour); a mesh with no material bound
+//    shows them as its colour (USD's displayColor fallback).
 #pragma once
 
 #include <cstdint>
@@ -88,6 +91,21 @@ struct RenderPlan {
 };
 RenderPlan needs(const scene::Scene& scene, const RenderSettings& settings);
 
+// How the main pass shades: through the visibility buffer (visibility_pass.h), or forward.
+enum class MainPass { Visibility, Forward };
+struct MainPassChoice {
+    MainPass pass = MainPass::Visibility;
+    std::string forwardReason;  // Forward: why the visibility buffer cannot render the scene
+};
+// "visibility", or "forward (why)": what render --json reports as main_pass.
+std::string describe(const MainPassChoice& choice);
+
+struct RenderDevice;
+struct PreparedScene;
+struct FrameTargets;
+
+// The renderer of one device: what it keeps across scenes (pipelines, samplers, decoded
+// textures), the scene last set, and the targets of the last frame's size.
 class TurntableRenderer {
 public:
     TurntableRenderer(std::shared_ptr<const gpu::Device> device, std::shared_ptr<gpu::TexturePool> pool);
@@ -110,13 +128,13 @@ public:
     std::vector<std::uint32_t> pipelineLayoutSetCounts() const;
     // MSAA sample count actually used for `requested` on this device.
     std::uint32_t effectiveMsaa(std::uint32_t requested) const;
-    // How the last frame's main pass ran: "visibility", or "forward" and why (after renderFrame).
-    const std::string& mainPass() const;
-
-    struct Impl;
+    // The main pass frames of the current scene render with at settings.msaa.
+    MainPassChoice mainPass(const RenderSettings& settings) const;
 
 private:
-    std::unique_ptr<Impl> impl_;
+    std::unique_ptr<RenderDevice> device_;
+    std::unique_ptr<PreparedScene> scene_;
+    std::unique_ptr<FrameTargets> targets_;
 };
 
 // Frames laid out left to right, top to bottom, each scaled to thumbWidth (box filter); RGBA8.

@@ -10,7 +10,15 @@ namespace heliograph::render {
 glm::dvec3 upVector(scene::UpAxis axis) { return axis == scene::UpAxis::Z ? glm::dvec3(0, 0, 1) : glm::dvec3(0, 1, 0); }
 
 SceneSphere sceneSphere(const scene::Scene& scene) {
-    scene::Bounds b = scene.worldBounds();
+    // The world bounds of every finite cage point (non-finite ones are not drawn).
+    scene::Bounds b;
+    for (const scene::Instance& inst : scene.instances) {
+        if (inst.mesh < 0 || inst.mesh >= int(scene.meshes.size())) continue;
+        for (const glm::vec3& p : scene.meshes[inst.mesh].points) {
+            const glm::dvec3 w(inst.worldTransform * glm::dvec4(glm::dvec3(p), 1.0));
+            if (std::isfinite(w.x) && std::isfinite(w.y) && std::isfinite(w.z)) b.extend(w);
+        }
+    }
     SceneSphere s;
     if (b.empty()) return s;
     s.center = b.center();
@@ -27,7 +35,13 @@ glm::dmat4 lookAtFrame(const glm::dvec3& eye, const glm::dvec3& target, const gl
 
 }  // namespace
 
+SceneCameras sceneCameras(const scene::Scene& scene) { return {scene.cameras, scene.upAxis, scene.sourcePath}; }
+
 BaseCamera chooseCamera(const scene::Scene& scene, const RenderSettings& settings, const SceneSphere& sphere) {
+    return chooseCamera(sceneCameras(scene), settings, sphere);
+}
+
+BaseCamera chooseCamera(const SceneCameras& scene, const RenderSettings& settings, const SceneSphere& sphere) {
     BaseCamera c;
     const scene::Camera* chosen = nullptr;
     if (!settings.camera.empty()) {

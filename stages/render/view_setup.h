@@ -5,6 +5,9 @@
 
 #include <glm/glm.hpp>
 
+#include <string>
+#include <vector>
+
 #include "formats/scene.h"
 #include "stages/render/turntable.h"
 
@@ -38,6 +41,14 @@ struct BaseCamera {
     bool fromScene = false;
     std::string name;
 };
+// What chooseCamera reads of a scene (kept by the renderer between frames).
+struct SceneCameras {
+    std::vector<scene::Camera> cameras;
+    scene::UpAxis upAxis = scene::UpAxis::Y;
+    std::string sourcePath;  // named by the error for a --camera that names none
+};
+SceneCameras sceneCameras(const scene::Scene& scene);
+BaseCamera chooseCamera(const SceneCameras& scene, const RenderSettings& settings, const SceneSphere& sphere);
 BaseCamera chooseCamera(const scene::Scene& scene, const RenderSettings& settings, const SceneSphere& sphere);
 
 // Rotation by `degrees` about the up axis through `center`.

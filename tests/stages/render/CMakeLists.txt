@@ -1,6 +1,6 @@
 heliograph_test(heliograph_render_tests
-  SOURCES render_test.cpp light_units_test.cpp visibility_test.cpp backface_clusters_test.cpp energy_compensation_test.cpp masked_shadow_test.cpp area_light_test.cpp display_encode_test.cpp shadow_casters_test.cpp test_scenes.cpp
-  LIBS heliograph_gpu_test_support heliograph_render heliograph_bake heliograph_image
+  SOURCES render_test.cpp light_units_test.cpp visibility_test.cpp backface_clusters_test.cpp energy_compensation_test.cpp masked_shadow_test.cpp area_light_test.cpp display_encode_test.cpp shadow_casters_test.cpp degenerate_scenes_test.cpp test_scenes.cpp
+  LIBS heliograph_gpu_test_support heliograph_render heliograph_bake heliograph_image heliograph_import
   LABELS gpu)
 
 # Not a test: times the issue's 36-frame 1024^2 turntable of a subdivided torus (benchmarks

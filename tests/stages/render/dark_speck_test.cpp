@@ -111,7 +111,7 @@ protected:
             s.energyCompensation = !seed;
             render::RenderedFrame f = r.renderFrame(frame, s, env);
             const std::string what =
-                name + (seed ? " --shading seed" : "") + " frame " + std::to_string(frame) + " (" + r.mainPass() + ")";
+                name + (seed ? " --shading seed" : "") + " frame " + std::to_string(frame) + " (" + render::describe(r.mainPass(s)) + ")";
             EXPECT_EQ(nonFinite(f.linearRgba), 0u) << what;
             for (const Speck& k : isolatedDarkPixels(f.linearRgba, f.width, f.height))
                 where += fmt::format("\n  {} ({}, {}): {:.4f} among neighbours >= {:.4f}", what, k.x, k.y, k.value,

@@ -122,6 +122,6 @@ int main(int argc, char** argv) {
         "\"total_wall_s\": {:.2f}, \"peak_rss_mb\": {:.0f}, \"loadavg_1m\": {:.2f}, \"main_pass\": \"{}\"}}\n",
         s.frames, s.width, renderer.effectiveMsaa(s.msaa), s.complexity, deviceMs, bakeMs, setupMs, framesMs,
         encodeMs.load(), gpu[gpu.size() / 2], msSince(start) / 1000.0, ru.ru_maxrss / 1024.0, load[0],
-        renderer.mainPass());
+        render::describe(renderer.mainPass(s)));
     return 0;
 }

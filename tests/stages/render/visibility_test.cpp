@@ -64,13 +64,13 @@ protected:
         auto a = vis.renderFrame(1, s, env);
         EXPECT_TRUE(vis.warnings().empty()) << name << ": " << vis.warnings().front();
         auto again = vis.renderFrame(1, s, env);
-        EXPECT_EQ(vis.mainPass(), "visibility") << name;
+        EXPECT_EQ(vis.mainPass(s).pass, render::MainPass::Visibility) << name;
         EXPECT_EQ(a.srgba8, again.srgba8) << name << ": not deterministic";
         s.visibilityBuffer = false;
         render::TurntableRenderer forward(device(), pool());
         forward.setScene(scene, s);
         auto b = forward.renderFrame(1, s, env);
-        EXPECT_EQ(forward.mainPass().rfind("forward", 0), 0u) << forward.mainPass();
+        EXPECT_EQ(forward.mainPass(s).pass, render::MainPass::Forward) << name;
         savePng(a, "visibility_" + name + ".png");
         savePng(b, "forward_" + name + ".png");
         const Difference d = compare(a, b);
@@ -138,15 +138,16 @@ TEST_F(Visibility, BlendedMaterialsAndTheSettingSendTheSceneForward) {
     render::TurntableRenderer r(device(), pool());
     r.setScene(sphereScene(glass), s);
     r.renderFrame(0, s, nullptr);
-    EXPECT_EQ(r.mainPass(), "forward (the scene has alpha-blended materials)");
+    EXPECT_EQ(render::describe(r.mainPass(s)), "forward (the scene has alpha-blended materials)");
     s.visibilityBuffer = false;
     r.setScene(sphereScene(lambertWhite()), s);
     r.renderFrame(0, s, nullptr);
-    EXPECT_EQ(r.mainPass(), "forward (the visibility buffer is off)");
+    EXPECT_EQ(render::describe(r.mainPass(s)), "forward (the visibility buffer is off)");
     s.visibilityBuffer = true;
     r.setScene(sphereScene(lambertWhite()), s);
     r.renderFrame(0, s, nullptr);
-    EXPECT_EQ(r.mainPass(), "visibility");
+    EXPECT_EQ(r.mainPass(s).pass, render::MainPass::Visibility);
+    EXPECT_EQ(render::describe(r.mainPass(s)), "visibility");
 }
 
 }  // namespace

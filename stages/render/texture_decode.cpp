@@ -1,0 +1,169 @@
+#include "stages/render/texture_decode.h"
+
+#include <OpenImageIO/filesystem.h>
+#include <OpenImageIO/imageio.h>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <numeric>
+
+#include "pipeline/core/error.h"
+
+namespace heliograph::render {
+
+namespace {
+
+std::string extensionFor(const scene::TextureRef& ref) {
+    if (ref.mimeType == "image/png") return ".png";
+    if (ref.mimeType == "image/jpeg") return ".jpg";
+    if (ref.mimeType == "image/webp") return ".webp";
+    std::string p = ref.path;
+    if (auto b = p.rfind(']'); b != std::string::npos && b + 1 == p.size()) p.pop_back();  // "pkg.usdz[a/b.png]"
+    auto dot = p.rfind('.');
+    return dot == std::string::npos ? ".png" : p.substr(dot);
+}
+
+std::string nameOf(const scene::TextureRef& ref) {
+    return ref.path.empty() ? "embedded" + extensionFor(ref) : ref.path;
+}
+
+// The image, opened with its header read. Files are read with alpha as stored (OpenImageIO
+// would premultiply colour by it); embedded images as OpenImageIO reads them by default.
+struct OpenedImage {
+    std::unique_ptr<OIIO::Filesystem::IOMemReader> memory;  // embedded bytes, read in place
+    std::unique_ptr<OIIO::ImageInput> in;
+    int orientation = 1;
+};
+
+OpenedImage openTexture(const scene::TextureRef& ref) {
+    OpenedImage o;
+    if (!ref.bytes.empty()) {
+        o.memory = std::make_unique<OIIO::Filesystem::IOMemReader>(const_cast<std::uint8_t*>(ref.bytes.data()),
+                                                                   ref.bytes.size());
+        o.in = OIIO::ImageInput::open("embedded" + extensionFor(ref), nullptr, o.memory.get());
+        if (!o.in) throw InputError(nameOf(ref), "cannot decode embedded image: " + OIIO::geterror());
+        return o;
+    }
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(ref.path, ec)) throw InputError(ref.path, "cannot read image: no such file");
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    o.in = OIIO::ImageInput::open(ref.path, &config);
+    if (!o.in) throw InputError(ref.path, "cannot read image: " + OIIO::geterror());
+    o.orientation = o.in->spec().get_int_attribute("Orientation", 1);
+    if (o.orientation < 1 || o.orientation > 4)
+        throw InputError(
+            ref.path,
+            fmt::format("image orientation {} (transposed or rotated 90 degrees) is not supported", o.orientation));
+    return o;
+}
+
+float srgbToLinear(float v) { return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f); }
+float linearToSrgb(float v) { return v <= 0.0031308f ? v * 12.92f : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f; }
+std::uint8_t quantize(float v) { return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); }
+
+// Reads rows [y0, y1) of every channel kept as float, `ch` a pixel.
+void readRows(OIIO::ImageInput& in, const std::string& name, int y0, int y1, int ch, std::vector<float>& rows) {
+    const OIIO::ImageSpec& spec = in.spec();
+    rows.resize(std::size_t(y1 - y0) * spec.width * ch);
+    const int ys = spec.y + y0, ye = spec.y + y1;
+    const bool ok = spec.tile_width > 0
+                        ? in.read_tiles(0, 0, spec.x, spec.x + spec.width, ys, ye, spec.z, spec.z + 1, 0, ch,
+                                        OIIO::TypeDesc::FLOAT, rows.data())
+                        : in.read_scanlines(0, 0, ys, ye, spec.z, 0, ch, OIIO::TypeDesc::FLOAT, rows.data());
+    const std::string error = in.has_error() ? in.geterror() : std::string();
+    if (!ok || !error.empty())
+        throw InputError(
+            name, "cannot decode image pixels (truncated or corrupt): " + (error.empty() ? "unknown error" : error));
+}
+
+// One output texel from the float channels `p` of a source pixel (or box average).
+void store(const float* p, int ch, std::uint8_t* o) {
+    if (ch <= 2) {
+        o[0] = o[1] = o[2] = quantize(p[0]);
+        o[3] = ch == 2 ? quantize(p[1]) : 255;
+    } else {
+        o[0] = quantize(p[0]), o[1] = quantize(p[1]), o[2] = quantize(p[2]);
+        o[3] = ch == 4 ? quantize(p[3]) : 255;
+    }
+}
+
+// Box averages of `factor` x `factor` source pixels of one band into output row `oy`; colour
+// channels of sRGB images are averaged in linear light (alpha and grey-alpha's alpha never).
+void reduceBand(const float* rows, int bandRows, int width, int ch, int factor, bool srgb, DecodedImage& d,
+                std::uint32_t oy) {
+    std::vector<float> sum(std::size_t(d.width) * ch, 0.0f);
+    std::vector<int> count(d.width, 0);
+    const int colour = ch == 2 || ch == 4 ? ch - 1 : ch;
+    for (int y = 0; y < bandRows; ++y)
+        for (int x = 0; x < width; ++x) {
+            const float* p = &rows[(std::size_t(y) * width + x) * ch];
+            float* s = &sum[std::size_t(x / factor) * ch];
+            for (int c = 0; c < ch; ++c) s[c] += srgb && c < colour ? srgbToLinear(p[c]) : p[c];
+            ++count[x / factor];
+        }
+    for (std::uint32_t ox = 0; ox < d.width; ++ox) {
+        float* s = &sum[std::size_t(ox) * ch];
+        for (int c = 0; c < ch; ++c) {
+            s[c] /= float(count[ox]);
+            if (srgb && c < colour) s[c] = linearToSrgb(s[c]);
+        }
+        store(s, ch, &d.rgba8[(std::size_t(oy) * d.width + ox) * 4]);
+    }
+}
+
+// EXIF/TIFF orientations 2..4 (mirror, 180 degrees, flip) applied to the decoded texels.
+void reorient(DecodedImage& d, int orientation) {
+    auto texel = [&](std::uint32_t x, std::uint32_t y) { return &d.rgba8[(std::size_t(y) * d.width + x) * 4]; };
+    const bool mirrorX = orientation == 2 || orientation == 3, mirrorY = orientation == 3 || orientation == 4;
+    if (mirrorY)
+        for (std::uint32_t y = 0; y < d.height / 2; ++y)
+            std::swap_ranges(texel(0, y), texel(0, y) + std::size_t(d.width) * 4, texel(0, d.height - 1 - y));
+    if (mirrorX)
+        for (std::uint32_t y = 0; y < d.height; ++y)
+            for (std::uint32_t x = 0; x < d.width / 2; ++x)
+                std::swap_ranges(texel(x, y), texel(x, y) + 4, texel(d.width - 1 - x, y));
+}
+
+}  // namespace
+
+DecodedImage decodeTexture(const scene::TextureRef& ref, std::uint32_t maxSide) {
+    OpenedImage image = openTexture(ref);
+    const OIIO::ImageSpec& spec = image.in->spec();
+    const std::string name = nameOf(ref);
+    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) throw InputError(name, "image has no pixels");
+    if (std::uint64_t(spec.width) * std::uint64_t(spec.height) > kMaxTextureSourcePixels)
+        throw InputError(name, fmt::format("image of {}x{} is larger than a texture can be ({} pixels)", spec.width,
+                                           spec.height, kMaxTextureSourcePixels));
+    const int ch = std::min(spec.nchannels, 4);
+    const int factor = int((std::uint32_t(std::max(spec.width, spec.height)) + maxSide - 1) / std::max(1u, maxSide));
+    DecodedImage d;
+    d.sourceWidth = std::uint32_t(spec.width), d.sourceHeight = std::uint32_t(spec.height);
+    d.width = std::uint32_t((spec.width + factor - 1) / factor);
+    d.height = std::uint32_t((spec.height + factor - 1) / factor);
+    d.rgba8.resize(std::size_t(d.width) * d.height * 4);
+    // Bands of whole boxes, and of whole tiles for tiled files; a few MiB of floats at most.
+    const int tile = spec.tile_width > 0 ? std::max(1, spec.tile_height) : 1;
+    const int band = std::lcm(factor, tile) * std::max(1, 64 / std::lcm(factor, tile));
+    std::vector<float> rows;
+    for (int y0 = 0; y0 < spec.height; y0 += band) {
+        const int y1 = std::min(spec.height, y0 + band);
+        readRows(*image.in, name, y0, y1, ch, rows);
+        for (int b = y0; b < y1; b += factor) {
+            const int bandRows = std::min(factor, y1 - b);
+            const float* box = rows.data() + std::size_t(b - y0) * spec.width * ch;
+            if (factor == 1) {
+                for (int x = 0; x < spec.width; ++x)
+                    store(box + std::size_t(x) * ch, ch, &d.rgba8[(std::size_t(b) * d.width + x) * 4]);
+            } else {
+                reduceBand(box, bandRows, spec.width, ch, factor, ref.srgb, d, std::uint32_t(b / factor));
+            }
+        }
+    }
+    reorient(d, image.orientation);
+    return d;
+}
+
+}  // namespace heliograph::render
