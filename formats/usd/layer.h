@@ -25,7 +25,10 @@ struct Spec {
     std::string typeName;                   // prim type, or attribute value type ("float3[]")
     // Field names follow Sdf: "default", "timeSamples", "connectionPaths", "targetPaths",
     // "references", "payload", "inherits", "specializes", "variantSetNames", "variantSelection",
-    // "apiSchemas", "active", "kind", "interpolation", "variability", ... and any unknown metadata.
+    // "apiSchemas", "active", "kind", "interpolation", "variability", "relocates" (legacy prim
+    // relocates: a List of (source, target) SdfPath tuples, made absolute; an empty target
+    // relocates to nowhere), "primOrder" / "propertyOrder" (reorder statements), ... and any
+    // unknown metadata.
     std::map<std::string, Value> fields;
     std::map<std::string, TextPos> fieldPos;  // where each field was authored (text layers)
     // Child lists (Sdf's primChildren / properties / variantSetChildren / variantChildren).
@@ -43,8 +46,11 @@ struct Spec {
 
 struct Layer {
     std::string path;  // identifier: a file path, or "pkg.usdz[inner.usda]" for a package member
-    std::map<std::string, Value> metadata;  // pseudo-root fields (upAxis, subLayers, ...)
-    std::vector<TextPos> subLayerPos;       // one per subLayers entry
+    // Pseudo-root fields (upAxis, subLayers, expressionVariables, "layerRelocates": the layer
+    // metadata `relocates`, stored like a prim's "relocates" field, ...).
+    std::map<std::string, Value> metadata;
+    std::map<std::string, TextPos> metadataPos;  // where each layer metadata field was authored
+    std::vector<TextPos> subLayerPos;            // one per subLayers entry
     std::map<SdfPath, Spec> specs;          // "/" is the pseudo-root, listing root prims
     // What a reader of another format (MaterialX) left out, one diagnostic line each; the stage
     // that opens the layer passes them on as its warnings.

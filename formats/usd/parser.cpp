@@ -103,11 +103,19 @@ void Parser::parseLayerMetadata() {
         if (isListOpKeyword(key.text)) key = expectIdent("layer metadata key");
         expectPunct('=', "layer metadata");
         if (key.text == "subLayers") {
+            layer_.metadataPos["subLayers"] = {key.line, key.column};
             parseSubLayers();
             continue;
         }
+        // Layer-metadata relocates are Sdf's "layerRelocates" field.
+        std::string name = key.text == "relocates" ? "layerRelocates" : std::string(key.text);
+        layer_.metadataPos[name] = {key.line, key.column};
+        if (key.text == "relocates") {
+            layer_.metadata[name] = parseRelocates(SdfPath::absoluteRoot());
+            continue;
+        }
         Value v = parseValue();
-        layer_.metadata[std::string(key.text)] = std::move(v);
+        layer_.metadata[name] = std::move(v);
     }
 }
 
@@ -129,6 +137,28 @@ void Parser::parseSubLayers() {
         acceptPunct(',');
     }
     layer_.metadata["subLayers"] = std::move(list);
+}
+
+Value Parser::parseRelocates(const SdfPath& anchor) {
+    Tok open = expectPunct('{', "relocates");
+    DepthGuard guard(*this, open);
+    List list;
+    for (;;) {
+        Tok t = lex_.next();
+        if (t.kind == TokKind::End) lex_.fail(open, "unterminated relocates: missing '}'");
+        if (t.kind == TokKind::Punct && t.text[0] == '}') break;
+        if (t.kind == TokKind::Punct && t.text[0] == ',') continue;
+        if (t.kind != TokKind::Path) unexpected(t, "relocation source path");
+        expectPunct(':', "relocates");
+        Tok target = lex_.next();
+        if (target.kind != TokKind::Path) unexpected(target, "relocation target path");
+        List pair;
+        pair.tuple = true;
+        pair.items.push_back(toPath(t, anchor));
+        pair.items.push_back(toPath(target, anchor));
+        list.items.push_back(std::move(pair));
+    }
+    return list;
 }
 
 void Parser::parsePrim(const SdfPath& parentPath, std::vector<std::string>& siblings) {
@@ -225,6 +255,9 @@ void Parser::parseMetadataEntry(Spec& spec, const SdfPath& anchor, bool isPrim) 
         storeListOp(spec, k, op, parsePathList(anchor), key);
     } else if (isPrim && k == "variantSets") {
         storeListOp(spec, "variantSetNames", op, parseValue(), key);
+    } else if (isPrim && k == "relocates") {
+        spec.fields[k] = parseRelocates(anchor);
+        spec.fieldPos[k] = {key.line, key.column};
     } else if (isPrim && k == "variants") {
         Value v = parseValue();
         if (!v.dictionary()) lex_.fail(key, "'variants' expects a dictionary of variant selections");

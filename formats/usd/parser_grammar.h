@@ -64,6 +64,9 @@ private:
     // parser.cpp: layer, prims, properties, metadata.
     void parseLayerMetadata();
     void parseSubLayers();
+    // `{ <source>: <target>, ... }` (layer or prim relocates), paths made absolute against
+    // `anchor`; stored as a List of (source, target) tuples.
+    Value parseRelocates(const SdfPath& anchor);
     void parsePrim(const SdfPath& parentPath, std::vector<std::string>& siblings);
     void parsePrimMetadata(Spec& spec, const SdfPath& primPath);
     void parsePrimBody(const SdfPath& path, Spec& spec);

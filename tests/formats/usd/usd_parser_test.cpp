@@ -173,6 +173,39 @@ def "A" (
     EXPECT_TRUE(l->spec(SdfPath("/A{v=one}"))->field("kind"));
 }
 
+// Relocates in both syntaxes: layer metadata (Sdf's layerRelocates, absolute paths, `<>` for
+// "nowhere") and the legacy prim metadata (paths relative to the prim).
+TEST(usdParser, RelocatesInLayerAndPrimMetadata) {
+    auto l = parse(R"(#usda 1.0
+(
+    relocates = {
+        </A/B>: </A/C>,
+        </A/D>: <>,
+    }
+)
+def "A" (
+    relocates = { <X/Y>: <Z> }
+)
+{
+}
+)");
+    const Value* layerRelocates = l->meta("layerRelocates");
+    ASSERT_TRUE(layerRelocates);
+    const List* pairs = layerRelocates->get<List>();
+    ASSERT_TRUE(pairs);
+    ASSERT_EQ(pairs->items.size(), 2u);
+    const List* first = pairs->items[0].get<List>();
+    EXPECT_EQ(first->items[0].get<SdfPath>()->str(), "/A/B");
+    EXPECT_EQ(first->items[1].get<SdfPath>()->str(), "/A/C");
+    EXPECT_TRUE(pairs->items[1].get<List>()->items[1].get<SdfPath>()->empty());
+    EXPECT_EQ(l->metadataPos.at("layerRelocates").line, 3);
+    const List* prim = l->spec(SdfPath("/A"))->field("relocates")->get<List>();
+    ASSERT_EQ(prim->items.size(), 1u);
+    EXPECT_EQ(prim->items[0].get<List>()->items[0].get<SdfPath>()->str(), "/A/X/Y");
+    EXPECT_EQ(prim->items[0].get<List>()->items[1].get<SdfPath>()->str(), "/A/Z");
+    expectError("#usda 1.0\n(\n    relocates = { </A/B> </A/C> }\n)\n", 3, 26, "expected ':'");
+}
+
 TEST(usdParser, ErrorUnterminatedString) {
     expectError("#usda 1.0\ndef \"A\" {\n    string s = \"abc\n}\n", 3, 16, "unterminated string");
 }
