@@ -19,7 +19,21 @@ add_library(heliograph_usd STATIC
   crate_layer.cpp
   layer_assets.cpp
   asset_resolver.cpp
+  variable_expression.cpp
+  pcp_path.cpp
+  pcp_map.cpp
+  pcp_layer_stack.cpp
+  pcp_relocates.cpp
+  pcp_compose_site.cpp
+  pcp_graph.cpp
+  pcp_prim_index.cpp
+  pcp_add_arc.cpp
+  pcp_arcs.cpp
+  pcp_classes.cpp
+  pcp_variants.cpp
+  pcp_names.cpp
   stage.cpp
+  stage_query.cpp
   xform.cpp
   gprims.cpp
   attributes.cpp

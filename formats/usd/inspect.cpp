@@ -93,6 +93,11 @@ json describeStage(const Stage& stage) {
         j["drawn"] = isDrawable(stage, p);
         if (p.abstract) j["abstract"] = true;
         j["opinions"] = p.opinions.size();
+        // The prim stack: every contributing spec, strongest first (Pcp's prim stack).
+        json stack = json::array();
+        for (const auto& op : p.opinions) stack.push_back({{"layer", op.layer->path}, {"path", op.path.str()}});
+        j["primStack"] = std::move(stack);
+        if (p.instance) j["instance"] = true;
         if (auto it = meshByPath.find(p.path.str()); it != meshByPath.end()) {
             j["mesh"] = meshJson(scene.meshes[it->second]);
             SdfPath bound = boundMaterialPath(stage, p);

@@ -11,7 +11,8 @@
 namespace heliograph::usd {
 
 // Describes a composed stage: stage metadata, every prim (path, type, specifier, kind, active,
-// visibility, purpose, drawn), per mesh its face/vertex counts, scheme and tags, materials with the
+// visibility, purpose, drawn, primStack: the layer and path of every contributing spec, strongest
+// first), per mesh its face/vertex counts, scheme and tags, materials with the
 // prims bound to them, lights (resolved dome texture, intensity, exposure, colour, transform),
 // cameras, world bounds and import warnings. Every prim is an object carrying its full path.
 nlohmann::json describeStage(const Stage& stage);

@@ -1,51 +1,51 @@
-// Composition: layers → a Stage of composed prims (a small Pcp). Each prim keeps its prim index
-// (a tree of nodes: root layer stack, inherits, variants, references, payloads, specializes)
-// and, flattened from it, the ordered opinions (layer, spec path), strongest first.
+// Composition: layers -> a Stage of composed prims. Each prim has a prim index computed as
+// OpenUSD's Pcp computes it (pcp_prim_index.h: LIVRPS with ancestral, implied and relocated
+// arcs, variant selections from anywhere in the index, instancing), and, flattened from it, the
+// ordered opinions (layer, spec path), strongest first. Recoverable composition errors (a
+// missing layer, a cycle, an unresolved target) drop the arc and become located warnings.
 #pragma once
 
-#include "formats/usd/asset_resolver.h"
-#include "formats/usd/layer.h"
-
 #include <deque>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "formats/usd/asset_resolver.h"
+#include "formats/usd/layer.h"
+
 namespace heliograph::usd {
+
+namespace pcp {
+struct PrimIndex;
+}
 
 struct StageOptions {
     std::map<std::string, std::string> variantSelections;  // --variant set=sel overrides
+    // Variant fallbacks: for a set with no selection, the first of these that the set has
+    // (--variant-fallback standin=render,anim). OpenUSD's default is none.
+    std::map<std::string, std::vector<std::string>> variantFallbacks;
+    // A session layer, stronger than the root layer stack (--session-layer FILE).
+    std::string sessionLayer;
     // Layers and textures must resolve inside this directory (default: the root layer's, or the
     // package's for .usdz); one outside is an InputError at the arc or attribute that named it.
     std::string assetRoot;
     bool allowOutsideRoot = false;  // --allow-outside-root: read them anyway
+    // Which prims load their payloads (by prim path); null loads every payload.
+    std::function<bool(const SdfPath&)> loadPayload;
+    // Composition semantics. The defaults are Pcp's (permissions, prim relocates, propertyOrder)
+    // with instancing on, as a UsdStage has it; `usdMode` drops permissions, legacy prim relocates
+    // and propertyOrder (Pcp's USD mode); `legacyRelocates` is PCP_ENABLE_LEGACY_RELOCATES_BEHAVIOR.
+    bool usdMode = false;
+    bool instancing = true;
+    bool legacyRelocates = false;
+    // Keep prims whose index has no specs (a relocation target nothing speaks for), as Pcp's
+    // testPcpCompositionResults walk lists every composed child name. A UsdStage has no such prims.
+    bool keepPrimsWithoutSpecs = false;
 };
 
-// A layer with its sublayers, strongest first.
-struct LayerStack {
-    std::vector<std::shared_ptr<const Layer>> layers;
-    const Layer& root() const { return *layers.front(); }
-};
-
-// LIVRPS: arcs of a smaller type are stronger (Root = local opinions).
-enum class ArcType { Root = 0, Inherit, Variant, Reference, Payload, Specialize };
-
-struct PrimNode {
-    const LayerStack* layerStack = nullptr;
-    SdfPath path;  // site path in layerStack (may carry variant selections)
-    ArcType arc = ArcType::Root;
-    int parent = -1;
-    // Translates paths of this node's namespace into the parent's (both without variant
-    // selections); empty source = identity.
-    SdfPath mapSource, mapTarget;
-    int introDepth = 0;     // namespace depth of the prim that authored the arc
-    int siblingOrder = 0;
-    std::vector<int> children;
-    bool arcsDone = false;
-    bool variantsDone = false;
-};
-
+// One contributing spec: the layer, the spec, its path there, and the prim index node.
 struct Opinion {
     const Layer* layer = nullptr;
     const Spec* spec = nullptr;
@@ -60,11 +60,12 @@ struct Prim {
     Specifier specifier = Specifier::Over;
     int parent = -1;  // index into Stage::prims(); -1 for the pseudo-root
     std::vector<int> children;
-    std::vector<PrimNode> nodes;
-    std::vector<int> strengthOrder;  // node indices, strongest first
-    std::vector<Opinion> opinions;   // strongest first
+    std::shared_ptr<const pcp::PrimIndex> index;
+    std::vector<Opinion> opinions;  // the prim stack, strongest first
     std::vector<std::string> propertyNames;
-    bool abstract = false;  // a class, or below one
+    std::vector<std::string> prohibitedChildren;  // names relocation sources made unusable
+    bool abstract = false;                        // a class, or below one
+    bool instance = false;                        // instanceable with instanceable arcs
 };
 
 // A property as composed: the strongest spec holding the asked-for field.
@@ -77,8 +78,11 @@ struct PropertyOpinion {
 
 class Stage {
 public:
-    // Opens `rootLayer` (usda, usdc, .usd of either kind, or .usdz) and composes it. Throws InputError.
+    // Opens `rootLayer` (usda, usdc, .usd of either kind, .sdf text, or .usdz) and composes it.
+    // Throws InputError for input that cannot be composed at all (the root layer, a malformed
+    // referenced layer, an asset outside the asset root).
     static std::unique_ptr<Stage> open(const std::string& rootLayer, const StageOptions& options = {});
+    ~Stage();
 
     const std::deque<Prim>& prims() const { return prims_; }
     const Prim& pseudoRoot() const { return prims_.front(); }
@@ -86,6 +90,7 @@ public:
     const Layer& rootLayer() const { return *rootLayer_; }
     const std::string& upAxis() const { return upAxis_; }
     double metersPerUnit() const { return metersPerUnit_; }
+    // Warnings, composition errors among them ("file:line:col: message").
     const std::vector<std::string>& warnings() const { return warnings_; }
     AssetResolver& resolver() const { return resolver_; }
 
@@ -102,28 +107,30 @@ public:
     const Value* propertyField(const Prim& prim, const std::string& name, const std::string& field) const;
     bool hasProperty(const Prim& prim, const std::string& name) const;
     // Relationship targets or attribute connections, list-ops applied across opinions and
-    // translated into the stage namespace.
+    // translated into the stage namespace (targets that do not map are dropped).
     std::vector<SdfPath> relationshipTargets(const Prim& prim, const std::string& name) const;
     std::vector<SdfPath> connections(const Prim& prim, const std::string& name) const;
-    // Translates a path authored in `node`'s namespace into the stage's.
+    // Translates a path authored in `node`'s namespace into the stage's; empty when it has no
+    // counterpart there.
     SdfPath translate(const Prim& prim, int node, const SdfPath& path) const;
     // Resolves an asset-valued attribute against the layer that authored it. Throws InputError
     // (at the attribute) when it resolves outside the asset root.
     std::string resolveAsset(const Value& v, const Layer& authoringLayer) const;
 
+    struct Composer;
+
 private:
-    struct Impl;
-    friend struct Impl;
+    Stage();
+    void composeChildren(int parentIdx);
     std::deque<Prim> prims_;
     std::map<SdfPath, int> index_;
-    std::map<std::string, std::shared_ptr<const Layer>> layers_;
-    std::map<std::string, std::unique_ptr<LayerStack>> layerStacks_;
     std::shared_ptr<const Layer> rootLayer_;
     std::string upAxis_ = "Y";
     double metersPerUnit_ = 0.01;
     std::vector<std::string> warnings_;
     mutable AssetResolver resolver_;
     StageOptions options_;
+    std::unique_ptr<Composer> composer_;
 };
 
 // Reads one layer file (or package root): binary crate when its first bytes say PXR-USDC, usda

@@ -1,10 +1,12 @@
 // `heliograph inspect` on USD scenes it must refuse: every kind of syntax error, unterminated
-// strings and blocks, wrong value types, huge arrays, 100000-deep nesting, composition cycles,
-// missing layers, crate files where text is expected, corrupt packages, bad mesh topology. Each is
-// one stderr line naming the file (with line:column where the text has one), exit status 2,
-// nothing on stdout, finished before the harness deadline.
+// strings and blocks, wrong value types, huge arrays, 100000-deep nesting, crate files where text
+// is expected, corrupt packages, bad mesh topology. Each is one stderr line naming the file (with
+// line:column where the text has one), exit status 2, nothing on stdout, finished before the
+// harness deadline. Composition errors Pcp recovers from (cycles, missing layers) compose with a
+// located warning instead.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <functional>
 #include <map>
 
@@ -177,38 +179,6 @@ std::vector<BadScene> badScenes() {
         b.location = loc;
         v.push_back(std::move(b));
     };
-    addFiles("ReferenceCycle",
-             {{"scene.usda", usda("def \"A\" (references = @b.usda@</A>) {\n}\n")},
-              {"b.usda", usda("def \"A\" (references = @scene.usda@</A>) {\n}\n")}},
-             "", "cycle");
-    addFiles("SelfReference", {{"scene.usda", usda("def \"A\" (references = @scene.usda@</A>) {\n}\n")}}, "scene.usda",
-             "cycle");
-    addFiles("InternalReferenceCycle",
-             {{"scene.usda", usda("def \"A\" (references = </B>) {\n}\ndef \"B\" (references = </A>) {\n}\n")}},
-             "scene.usda", "cycle");
-    addFiles("InheritsCycle",
-             {{"scene.usda", usda("class \"A\" (inherits = </B>) {\n}\nclass \"B\" (inherits = </A>) {\n}\ndef \"C\" "
-                                  "(inherits = </A>) {\n}\n")}},
-             "scene.usda", "", Location::Optional);
-    addFiles("PayloadCycle",
-             {{"scene.usda", usda("def \"A\" (payload = @b.usda@</A>) {\n}\n")},
-              {"b.usda", usda("def \"A\" (payload = @scene.usda@</A>) {\n}\n")}},
-             "", "cycle");
-    addFiles("SublayerCycle",
-             {{"scene.usda", "#usda 1.0\n(\n    subLayers = [@b.usda@]\n)\n"},
-              {"b.usda", "#usda 1.0\n(\n    subLayers = [@scene.usda@]\n)\n"}},
-             "", "cycle");
-    addFiles("SublayerSelf", {{"scene.usda", "#usda 1.0\n(\n    subLayers = [@./scene.usda@]\n)\n"}}, "scene.usda",
-             "cycle");
-    addFiles("MissingSublayer", {{"scene.usda", "#usda 1.0\n(\n    subLayers = [@nowhere.usda@]\n)\n"}}, "scene.usda",
-             "nowhere.usda");
-    addFiles("MissingReference", {{"scene.usda", usda("def \"A\" (references = @nowhere.usda@) {\n}\n")}}, "scene.usda",
-             "nowhere.usda");
-    addFiles("MissingPayload", {{"scene.usda", usda("def \"A\" (payload = @nowhere.usda@</A>) {\n}\n")}}, "scene.usda",
-             "nowhere.usda");
-    addFiles("ReferenceIsADirectory",
-             {{"scene.usda", usda("def \"A\" (references = @sub@) {\n}\n")}, {"sub/x.usda", usda("")}}, "scene.usda",
-             "sub", Location::Optional);
     addFiles("SyntaxErrorInReferencedLayer",
              {{"scene.usda", usda("def \"A\" (references = @b.usda@) {\n}\n")},
               {"b.usda", usda("def \"B\" {\n  float x = ]\n}\n")}},
@@ -235,17 +205,6 @@ std::vector<BadScene> badScenes() {
         b.files = {{"scene.usdc", "PXR-USDC" + std::string(120, '\0')}};
         b.root = b.named = "scene.usdc";
         v.push_back(b);
-    }
-    // Too many distinct referenced layers in one prim's index (a reference fan-out).
-    {
-        std::map<std::string, std::string> files;
-        std::string refs;
-        for (int i = 0; i < 5000; ++i) {
-            refs += (i ? ", " : "") + std::string("@l") + std::to_string(i) + ".usda@</A>";
-            files["l" + std::to_string(i) + ".usda"] = usda("def \"A\" {\n}\n");
-        }
-        files["scene.usda"] = usda("def \"A\" (references = [" + refs + "]) {\n}\n");
-        addFiles("ReferenceFanOut", files, "scene.usda", "", Location::Optional);
     }
     return v;
 }
@@ -299,9 +258,6 @@ std::vector<BadScene> badPackages() {
     add("UsdzCrateRoot", usdzArchive({{"root.usdc", "PXR-USDC" + std::string(120, '\0')}}), "", "crate");
     add("UsdzSyntaxErrorInRoot", usdzArchive({{"root.usda", usda("def \"A\" {\n  float = 1\n}\n")}}),
         "scene.usdz[root.usda]", "", Location::Required);
-    add("UsdzMissingMemberReference",
-        usdzArchive({{"root.usda", usda("def \"A\" (references = @inner/missing.usda@) {\n}\n")}}),
-        "scene.usdz[root.usda]", "missing.usda", Location::Required);
     add("UsdzRootIsNotUsd", usdzArchive({{"texture.png", "\x89PNG\r\n\x1a\n" + garbage(64, 8)}}));
     add("UsdzNestedPackageGarbage",
         usdzArchive(
@@ -351,6 +307,75 @@ std::vector<BadScene> warnedScenes() {
     return v;
 }
 
+// Composition errors that OpenUSD's Pcp reports and recovers from (issue 17): the arc is dropped,
+// the rest composes, inspect exits 0 and the warning names the layer and line of the arc.
+// `named` is the layer the warning must name ("" for none); `needle` a phrase it must contain.
+std::vector<BadScene> composedScenes() {
+    std::vector<BadScene> v;
+    auto add = [&](std::string name, std::map<std::string, std::string> files, std::string named,
+                   std::string needle) {
+        BadScene b;
+        b.name = std::move(name);
+        b.files = std::move(files);
+        b.named = std::move(named);
+        b.needle = std::move(needle);
+        v.push_back(std::move(b));
+    };
+    add("ReferenceCycle",
+        {{"scene.usda", usda("def \"A\" (references = @b.usda@</A>) {\n}\n")},
+         {"b.usda", usda("def \"A\" (references = @scene.usda@</A>) {\n}\n")}},
+        "b.usda", "cycle");
+    add("SelfReference", {{"scene.usda", usda("def \"A\" (references = @scene.usda@</A>) {\n}\n")}}, "scene.usda",
+        "cycle");
+    add("InternalReferenceCycle",
+        {{"scene.usda", usda("def \"A\" (references = </B>) {\n}\ndef \"B\" (references = </A>) {\n}\n")}},
+        "scene.usda", "cycle");
+    add("InheritsCycle",
+        {{"scene.usda", usda("class \"A\" (inherits = </B>) {\n}\nclass \"B\" (inherits = </A>) {\n}\ndef \"C\" "
+                             "(inherits = </A>) {\n}\n")}},
+        "scene.usda", "cycle");
+    add("PayloadCycle",
+        {{"scene.usda", usda("def \"A\" (payload = @b.usda@</A>) {\n}\n")},
+         {"b.usda", usda("def \"A\" (payload = @scene.usda@</A>) {\n}\n")}},
+        "b.usda", "cycle");
+    add("SublayerCycle",
+        {{"scene.usda", "#usda 1.0\n(\n    subLayers = [@b.usda@]\n)\n"},
+         {"b.usda", "#usda 1.0\n(\n    subLayers = [@scene.usda@]\n)\n"}},
+        "b.usda", "cycle");
+    add("SublayerSelf", {{"scene.usda", "#usda 1.0\n(\n    subLayers = [@./scene.usda@]\n)\n"}}, "scene.usda", "cycle");
+    add("MissingSublayer", {{"scene.usda", "#usda 1.0\n(\n    subLayers = [@nowhere.usda@]\n)\n"}}, "scene.usda",
+        "nowhere.usda");
+    add("MissingReference", {{"scene.usda", usda("def \"A\" (references = @nowhere.usda@) {\n}\n")}}, "scene.usda",
+        "nowhere.usda");
+    add("MissingPayload", {{"scene.usda", usda("def \"A\" (payload = @nowhere.usda@</A>) {\n}\n")}}, "scene.usda",
+        "nowhere.usda");
+    add("ReferenceIsADirectory",
+        {{"scene.usda", usda("def \"A\" (references = @sub@) {\n}\n")}, {"sub/x.usda", usda("")}}, "scene.usda",
+        "sub");
+    // Many distinct referenced layers in one prim's index (a reference fan-out): Pcp's capacity
+    // is 32767 nodes an index, so these compose.
+    {
+        std::map<std::string, std::string> files;
+        std::string refs;
+        for (int i = 0; i < 5000; ++i) {
+            refs += (i ? ", " : "") + std::string("@l") + std::to_string(i) + ".usda@</A>";
+            files["l" + std::to_string(i) + ".usda"] = usda("def \"A\" {\n}\n");
+        }
+        files["scene.usda"] = usda("def \"A\" (references = [" + refs + "]) {\n}\n");
+        add("ReferenceFanOut", files, "", "");
+    }
+    {
+        BadScene b;
+        b.name = "UsdzMissingMemberReference";
+        b.files["scene.usdz"] = usdzArchive({{"root.usda", usda("def \"A\" (references = @inner/missing.usda@) {\n}\n")}});
+        b.root = "scene.usdz";
+        b.named = "scene.usdz[root.usda]";
+        b.needle = "missing.usda";
+        v.push_back(std::move(b));
+    }
+    return v;
+}
+
 void PrintTo(const BadScene& b, std::ostream* os) { *os << b.name; }
 
 class BadSceneTest : public ::testing::TestWithParam<BadScene> {};
@@ -395,6 +420,30 @@ TEST_P(WarnedSceneTest, InspectImportsWithAWarning) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Robustness, WarnedSceneTest, ::testing::ValuesIn(warnedScenes()),
+                         [](const auto& info) { return info.param.name; });
+
+class ComposedSceneTest : public ::testing::TestWithParam<BadScene> {};
+
+TEST_P(ComposedSceneTest, InspectComposesAndWarnsAtTheArc) {
+    const BadScene& b = GetParam();
+    const fs::path dir = test::scratchDir();
+    for (const auto& [name, bytes] : b.files) {
+        fs::create_directories((dir / name).parent_path());
+        writeBytes(dir / name, bytes);
+    }
+    RunResult r = runHeliograph({"inspect", (dir / b.root).string()});
+    EXPECT_EQ(r.status, 0) << describe(r);
+    if (b.named.empty()) return;
+    // "  FILE:LINE:COL: message" in the warnings section.
+    const std::string prefix = (dir / b.named).string() + ":";
+    auto at = r.out.find(prefix);
+    ASSERT_NE(at, std::string::npos) << describe(r);
+    std::string line = r.out.substr(at, r.out.find('\n', at) - at);
+    EXPECT_TRUE(std::isdigit(static_cast<unsigned char>(line[prefix.size()]))) << line;
+    EXPECT_NE(line.find(b.needle), std::string::npos) << line;
+}
+
+INSTANTIATE_TEST_SUITE_P(Robustness, ComposedSceneTest, ::testing::ValuesIn(composedScenes()),
                          [](const auto& info) { return info.param.name; });
 INSTANTIATE_TEST_SUITE_P(RobustnessUsdz, BadSceneTest, ::testing::ValuesIn(badPackages()),
                          [](const auto& info) { return info.param.name; });

@@ -7,3 +7,5 @@ heliograph_test(usd_crate_test SOURCES usd_crate_test.cpp layer_compare.cpp usda
 target_link_libraries(usd_crate_test PRIVATE PkgConfig::LZ4)
 heliograph_test(usd_shading_test SOURCES usd_mtlx_layer_test.cpp usd_mtlx_shading_test.cpp usd_shading_inputs_test.cpp
   LIBS heliograph_usd LABELS unit)
+heliograph_test(usd_pcp_museum_test SOURCES usd_pcp_museum_test.cpp pcp_museum.cpp LIBS heliograph_usd LABELS unit)
+heliograph_test(usd_composition_arcs_test SOURCES usd_composition_arcs_test.cpp LIBS heliograph_usd LABELS unit)

@@ -153,25 +153,23 @@ TEST(usdComposition, RelationshipAndConnectionTargetsAreTranslated) {
               std::vector<std::string>{"/World/Asset/Looks/Gold.outputs:surface"});
 }
 
-TEST(usdComposition, ReferenceCycleIsAnInputError) {
-    try {
-        Stage::open(data("cycle_a.usda"));
-        FAIL() << "no cycle error";
-    } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("cycle"), std::string::npos) << e.what();
-        EXPECT_GT(e.where().line, 0);
-    }
+// Pcp reports a cycle and drops the arc that closes it; the rest composes.
+TEST(usdComposition, ReferenceCycleIsALocatedWarning) {
+    auto stage = Stage::open(data("cycle_a.usda"));
+    ASSERT_TRUE(stage->find(SdfPath("/A")));
+    ASSERT_FALSE(stage->warnings().empty());
+    const std::string& w = stage->warnings().front();
+    EXPECT_NE(w.find("cycle"), std::string::npos) << w;
+    EXPECT_NE(w.find("cycle_b.usda:4:18:"), std::string::npos) << w;  // the arc that closes the loop
 }
 
-TEST(usdComposition, MissingLayerNamesTheReferencingFileAndLine) {
-    try {
-        Stage::open(data("missing_layer.usda"));
-        FAIL() << "no error";
-    } catch (const InputError& e) {
-        EXPECT_EQ(e.where().file, data("missing_layer.usda"));
-        EXPECT_EQ(e.where().line, 6);
-        EXPECT_NE(std::string(e.what()).find("does_not_exist.usda"), std::string::npos);
-    }
+TEST(usdComposition, MissingLayerIsAWarningNamingTheReferencingFileAndLine) {
+    auto stage = Stage::open(data("missing_layer.usda"));
+    EXPECT_TRUE(stage->find(SdfPath("/World/Broken")));
+    ASSERT_EQ(stage->warnings().size(), 1u);
+    const std::string& w = stage->warnings().front();
+    EXPECT_EQ(w.rfind(data("missing_layer.usda") + ":6:22:", 0), 0u) << w;
+    EXPECT_NE(w.find("does_not_exist.usda"), std::string::npos) << w;
 }
 
 TEST(usdComposition, SdfPathOperations) {

@@ -2,6 +2,8 @@
 // scene (TextureTransformTest.usda beside its .usdc), OpenUSD's documented integer coding example,
 // and what OpenUSD makes of its own test files (payloads of crate 0.7, relocates of 0.11, every
 // version the shared files carry).
+#include <algorithm>
+
 #include "formats/usd/crate.h"
 #include "formats/usd/crate_codec.h"
 #include "formats/usd/import.h"
@@ -149,6 +151,8 @@ TEST(usdCrate, TextureTransformInspectJsonMatches) {
         auto stage = Stage::open(textureTransform(assets, ext).string());
         nlohmann::json j = describeStage(*stage);
         j.erase("file");
+        for (auto& prim : j["prims"])  // each prim's stack names its layer: compare by stem
+            for (auto& spec : prim["primStack"]) spec["layer"] = fs::path(spec["layer"].get<std::string>()).stem().string();
         return j;
     };
     const nlohmann::json text = describe("usda"), crate = describe("usdc");
@@ -233,12 +237,15 @@ TEST(usdCrate, EverySharedCrateFileReadsAndImports) {
         const std::string rel = fs::relative(entry.path(), tree).generic_string();
         auto missing = missingDependencies().find(rel);
         try {
-            importUsd(entry.path());
-            EXPECT_EQ(missing, missingDependencies().end()) << rel << " imported without its dependency";
+            // A missing dependency drops its arc with a warning naming it, as Pcp reports it.
+            scene::Scene s = importUsd(entry.path());
+            if (missing != missingDependencies().end())
+                EXPECT_TRUE(std::any_of(s.warnings.begin(), s.warnings.end(),
+                                        [&](const std::string& w) { return w.find(missing->second) != std::string::npos; }))
+                    << rel << " imported without a warning naming " << missing->second;
             ++imported;
         } catch (const InputError& e) {
-            if (missing == missingDependencies().end()) ADD_FAILURE() << rel << ": " << e.what();
-            else EXPECT_NE(std::string(e.what()).find(missing->second), std::string::npos) << e.what();
+            ADD_FAILURE() << rel << ": " << e.what();
         }
     }
     EXPECT_GE(imported, 25);

@@ -14,18 +14,18 @@ using namespace heliograph::usd;
 namespace fs = std::filesystem;
 
 namespace {
-// Layers that must fail, and why. Each reason is checked against the error text.
-const std::map<std::string, std::string>& expectedFailures() {
-    static const std::map<std::string, std::string> failures = {
-        // Authored to test missing-file handling: the referenced file does not exist.
+// Layers authored to test missing-file handling: the arc to the missing file is dropped with a
+// warning that names it (as Pcp reports it), and the rest composes.
+const std::map<std::string, std::string>& expectedWarnings() {
+    static const std::map<std::string, std::string> warnings = {
         {"usd-wg/test_assets/foundation/stage_composition/payload/payload_invalid.usda", "file_does_not_exist.usda"},
         {"usd-wg/test_assets/foundation/stage_composition/references/reference_invalid.usda", "file_does_not_exist.usda"},
         {"usd-wg/test_assets/foundation/stage_composition/references_prim/reference_prim_in_other_file.usda",
          "file_does_not_exist.usda"},
         {"usd-wg/test_assets/foundation/stage_composition/subLayer/sublayer_invalid.usda", "file_does_not_exist.usda"},
         // OpenUSD's crate test layers, copied flat without the layers beside them that they
-        // reference (usd_crate_test puts them back in their folders, where they import): each is
-        // refused naming the missing layer, as any missing layer is.
+        // reference (usd_crate_test puts them back in their folders, where they import): each
+        // composes without the missing layer, warning at the arc that names it.
         {"crate/openusd/usd__bin__usdchecker__testUsdChecker__bad__refAbc.usdc", "@./alembic.abc@"},
         {"crate/openusd/usd__bin__usdchecker__testUsdChecker__clean__clean.usdc", "@./geom.usdc@"},
         {"crate/openusd/usd__usd__testUsdCratePayloadConversionFromVersion07.testenv__crate07SinglePayload.usdc",
@@ -34,6 +34,13 @@ const std::map<std::string, std::string>& expectedFailures() {
         {"crate/openusd/usd__usd__testUsdCrateRelocates.testenv__root_with_relocates.usdc", "@model.usdc@"},
         {"crate/openusd/usd__usdUtils__testUsdUtilsDependencies__computeAllDependencies__crate.usdc", "@./sub_a.usd@"},
         {"crate/openusd/usd__usdUtils__testUsdUtilsDependencyExtractor__crate.usdc", "@./sub_a.usd@"},
+    };
+    return warnings;
+}
+
+// Layers that must fail, and why. Each reason is checked against the error text.
+const std::map<std::string, std::string>& expectedFailures() {
+    static const std::map<std::string, std::string> failures = {
         // Corrupt on purpose (OpenUSD's testUsdReadOutOfBounds): refused before anything is read
         // past its end.
         {"crate/openusd/usd__usd__testUsdReadOutOfBounds__corrupt.usd",
@@ -53,7 +60,7 @@ TEST(usdSharedAssets, EveryTextLayerImports) {
     HELIOGRAPH_REQUIRE_SHARED_ASSETS(assets);
     fs::path root = assets / "usd";
     if (!fs::is_directory(root)) GTEST_SKIP() << "no shared/assets/usd";
-    int imported = 0, failedAsExpected = 0;
+    int imported = 0, failedAsExpected = 0, warnedAsExpected = 0;
     // The collections reference shared layers in parent folders (usd-wg's _common): the asset root
     // is the whole collection, not each layer's directory.
     StageOptions options;
@@ -68,6 +75,12 @@ TEST(usdSharedAssets, EveryTextLayerImports) {
         try {
             scene::Scene s = importUsd(entry.path(), options);
             EXPECT_EQ(expected, expectedFailures().end()) << rel << " was expected to fail";
+            if (auto w = expectedWarnings().find(rel); w != expectedWarnings().end()) {
+                bool named = std::any_of(s.warnings.begin(), s.warnings.end(),
+                                         [&](const std::string& x) { return x.find(w->second) != std::string::npos; });
+                EXPECT_TRUE(named) << rel << " composed without a warning naming " << w->second;
+                ++warnedAsExpected;
+            }
             ++imported;
         } catch (const InputError& e) {
             // A located, one-line reason (the CLI prints it as the whole error).
@@ -83,6 +96,7 @@ TEST(usdSharedAssets, EveryTextLayerImports) {
     }
     EXPECT_GT(imported, 100);
     EXPECT_EQ(failedAsExpected, static_cast<int>(expectedFailures().size()));
+    EXPECT_EQ(warnedAsExpected, static_cast<int>(expectedWarnings().size()));
 }
 
 // tinyusdz's crate samples (written by OpenUSD) import: each is a cube.
