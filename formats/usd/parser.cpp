@@ -124,9 +124,9 @@ void Parser::parseSubLayers() {
     List list;
     while (!acceptPunct(']')) {
         Tok item = lex_.next();
-        if (item.kind == TokKind::Asset || item.kind == TokKind::String) {
-            list.items.push_back(
-                AssetPath{item.kind == TokKind::String ? lex_.decodeString(item) : std::string(item.text)});
+        // Sdf's grammar takes only asset references here (layer_ref: @path@), never strings.
+        if (item.kind == TokKind::Asset) {
+            list.items.push_back(AssetPath{std::string(item.text)});
             layer_.subLayerPos.push_back({item.line, item.column});
         } else if (item.kind == TokKind::End) {
             lex_.fail(lb, "unterminated subLayers list: missing ']'");

@@ -103,10 +103,15 @@ private:
     void checkIntegerLiteral(const Tok& t);
 
     SdfPath toPath(const Tok& t, const SdfPath& anchor) {
+        checkPathText(t);
         SdfPath p{std::string(t.text)};
         if (p.empty()) return p;
         return p.makeAbsolute(anchor);
     }
+    // Refuses path text that Sdf's path grammar cannot read: whitespace, quotes and the other
+    // characters no prim name, property name, variant selection or target path may hold, as
+    // Sdf's parser refuses `<not a path>` where a missing layer would only be a warning.
+    void checkPathText(const Tok& t) const;
     static double toDouble(std::string_view s, bool& integral);
 
     Lexer lex_;

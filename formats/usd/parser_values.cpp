@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <limits>
@@ -137,6 +138,18 @@ Value Parser::parseNumberToken(const Tok& t) {
         // Beyond int64 (uint64 values): keep as double.
     }
     return d;
+}
+
+void Parser::checkPathText(const Tok& t) const {
+    int braces = 0;
+    for (unsigned char c : t.text) {
+        braces += c == '{' ? 1 : c == '}' ? -1 : 0;
+        // Identifiers (ASCII or UTF-8), namespaces, '.', '..', '/', variant selections
+        // ({set = sel}: spaces allowed inside, selections may hold '-' and '|'), targets ([...]).
+        bool ok = c >= 0x80 || std::isalnum(c) || (braces > 0 && std::isspace(c)) ||
+                  std::string_view("_:./{}=[]-|").find(char(c)) != std::string_view::npos;
+        if (!ok) lex_.fail(t, "'<" + std::string(t.text) + ">' is not a scene path");
+    }
 }
 
 Value Parser::parseValue() {

@@ -73,6 +73,7 @@ struct PropertyOpinion {
     const Spec* spec = nullptr;
     const Layer* layer = nullptr;
     int node = 0;
+    SdfPath path;  // the spec's path in its layer (set by propertyStack)
     explicit operator bool() const { return spec != nullptr; }
 };
 
@@ -106,6 +107,10 @@ public:
     // Metadata of a property (interpolation, elementSize, colorSpace, ...).
     const Value* propertyField(const Prim& prim, const std::string& name, const std::string& field) const;
     bool hasProperty(const Prim& prim, const std::string& name) const;
+    // The property stack of `name` (each contributing property spec, strongest first), as Pcp's
+    // property index gathers it: specs of another spec type than the weakest one's, attributes of
+    // another value type, and (outside USD mode) opinions stronger than a private one are dropped.
+    std::vector<PropertyOpinion> propertyStack(const Prim& prim, const std::string& name) const;
     // Relationship targets or attribute connections, list-ops applied across opinions and
     // translated into the stage namespace (targets that do not map are dropped).
     std::vector<SdfPath> relationshipTargets(const Prim& prim, const std::string& name) const;

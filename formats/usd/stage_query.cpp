@@ -48,7 +48,7 @@ const Value* Stage::primField(const Prim& prim, const std::string& field) const 
 PropertyOpinion Stage::propertyOpinion(const Prim& prim, const std::string& name, const std::string& field) const {
     for (auto& op : prim.opinions) {
         const Spec* spec = op.layer->spec(op.path.appendProperty(name));
-        if (spec && (field.empty() || spec->field(field))) return {spec, op.layer, op.node};
+        if (spec && (field.empty() || spec->field(field))) return {spec, op.layer, op.node, op.path.appendProperty(name)};
     }
     return {};
 }
@@ -89,14 +89,50 @@ SdfPath Stage::translate(const Prim& prim, int node, const SdfPath& path) const 
     if (mapped.empty()) return mapped;
     return p.isPropertyPath() ? mapped.appendProperty(p.propertyName()) : mapped;
 }
+// Pcp_PropertyIndexer::GatherPropertySpecs (pxr/usd/pcp/propertyIndex.cpp). The first spec seen
+// fixes the spec type and, outside USD mode, an attribute's value type; specs that disagree are
+// dropped. Outside USD mode the walk is weakest to strongest and a node's private opinion bars
+// the opinions of every stronger node; USD mode walks strongest first and has no permissions.
+std::vector<PropertyOpinion> Stage::propertyStack(const Prim& prim, const std::string& name) const {
+    std::vector<PropertyOpinion> stack;
+    const Spec* first = nullptr;
+    auto consistent = [&](const Spec& spec) {
+        if (!first) first = &spec;
+        if (spec.specType != first->specType) return false;  // PcpErrorInconsistentPropertyType
+        // PcpErrorInconsistentAttributeType (a variability mismatch conforms instead).
+        return options_.usdMode || spec.specType != SpecType::Attribute || spec.typeName == first->typeName;
+    };
+    if (options_.usdMode) {
+        for (const auto& op : prim.opinions)
+            if (const Spec* spec = op.layer->spec(op.path.appendProperty(name)); spec && consistent(*spec))
+                stack.push_back({spec, op.layer, op.node, op.path.appendProperty(name)});
+        return stack;
+    }
+    bool previousPublic = true, currentPublic = true;
+    int prevNode = -1;
+    for (auto it = prim.opinions.rbegin(); it != prim.opinions.rend(); ++it) {
+        if (it->node != prevNode) previousPublic = currentPublic, prevNode = it->node;
+        const Spec* spec = it->layer->spec(it->path.appendProperty(name));
+        if (!spec || !consistent(*spec)) continue;
+        if (!previousPublic) continue;  // PcpErrorPropertyPermissionDenied
+        stack.push_back({spec, it->layer, it->node, it->path.appendProperty(name)});
+        std::string permission;
+        if (const Value* v = spec->field("permission"); v && v->asString(permission))
+            currentPublic = permission != "private";
+    }
+    std::reverse(stack.begin(), stack.end());
+    return stack;
+}
+
 namespace {
 std::vector<SdfPath> composeTargets(const Stage& stage, const Prim& prim, const std::string& name,
                                     const std::string& field) {
-    // Weakest first, applying each list-op, remembering the node each item was authored in.
+    // Weakest first through the property stack (so opinions a private one bars do not count),
+    // applying each list-op, remembering the node each item was authored in.
     std::vector<std::pair<SdfPath, int>> items;
-    for (auto it = prim.opinions.rbegin(); it != prim.opinions.rend(); ++it) {
-        const Spec* spec = it->layer->spec(it->path.appendProperty(name));
-        const Value* v = spec ? spec->field(field) : nullptr;
+    const std::vector<PropertyOpinion> stack = stage.propertyStack(prim, name);
+    for (auto it = stack.rbegin(); it != stack.rend(); ++it) {
+        const Value* v = it->spec->field(field);
         const ListOp* op = v ? v->listOp() : nullptr;
         if (!op) continue;
         auto translated = [&](const ValueList& list) {

@@ -20,6 +20,8 @@ struct InspectArgs {
     std::string file;
     std::string complexity = "low";
     std::vector<std::string> variants;
+    std::vector<std::string> variantFallbacks;
+    std::string sessionLayer;
     std::string assetRoot;
     bool allowOutsideRoot = false;
     bool json = false;
@@ -52,10 +54,14 @@ Command registerInspect(CLI::App& app) {
     auto* cmd = app.add_subcommand("inspect", "print the composed prim tree, meshes, materials, lights and cameras "
                                               "of a USD or glTF scene");
     auto a = std::make_shared<InspectArgs>();
-    cmd->add_option("file", a->file, "scene file (.usda .usd .usdz .gltf .glb)")->required();
+    cmd->add_option("file", a->file, "scene file (.usda .usd .usdz .sdf .gltf .glb)")->required();
     cmd->add_option("--complexity", a->complexity, "subdivision level for the refined counts: low|medium|high|veryhigh")
         ->check(CLI::IsMember({"low", "medium", "high", "veryhigh"}));
     cmd->add_option("--variant", a->variants, "variant selection SET=NAME (repeatable)");
+    cmd->add_option("--variant-fallback", a->variantFallbacks,
+                    "for variant set SET with no selection, the first of NAME,... it has: SET=NAME[,NAME...] "
+                    "(repeatable; default none, as OpenUSD)");
+    cmd->add_option("--session-layer", a->sessionLayer, "USD layer composed over the scene's layers (a session layer)");
     cmd->add_option("--asset-root", a->assetRoot,
                     "directory every USD layer and texture must resolve inside (default: the scene file's)");
     cmd->add_flag("--allow-outside-root", a->allowOutsideRoot, "read USD and glTF assets that resolve outside the asset root");
@@ -63,20 +69,20 @@ Command registerInspect(CLI::App& app) {
     return [a]() {
         import::ImportOptions options;
         for (const auto& v : a->variants) {
-            auto eq = v.find('=');
-            if (eq == std::string::npos || eq == 0)
-                throw InputError("--variant", "expected SET=NAME, got '" + v + "'");
-            options.variantSelections[v.substr(0, eq)] = v.substr(eq + 1);
+            auto [set, sel] = import::parseVariantSelection(v, "--variant");
+            options.variantSelections[set] = sel;
         }
+        for (const auto& v : a->variantFallbacks) {
+            auto [set, names] = import::parseVariantFallback(v, "--variant-fallback");
+            options.variantFallbacks[set] = names;
+        }
+        options.sessionLayer = a->sessionLayer;
         options.assetRoot = a->assetRoot;
         options.allowOutsideRoot = a->allowOutsideRoot;
         int level = subdivide::complexityLevel(a->complexity);
         nlohmann::json out;
         if (import::sceneFormat(a->file) == import::SceneFormat::Usd) {
-            usd::StageOptions so;
-            so.variantSelections = options.variantSelections;
-            so.assetRoot = a->assetRoot;
-            so.allowOutsideRoot = a->allowOutsideRoot;
+            usd::StageOptions so = import::usdStageOptions(options);
             auto stage = usd::Stage::open(a->file, so);
             scene::Scene s = usd::importStage(*stage);
             if (!a->json) {

@@ -44,6 +44,9 @@ struct RenderArgs {
     std::string shading = "multiscatter";
     std::string complexity = "low";
     std::string cache;
+    std::vector<std::string> variants;          // USD --variant SET=NAME
+    std::vector<std::string> variantFallbacks;  // USD --variant-fallback SET=NAME[,NAME...]
+    std::string sessionLayer;                   // USD --session-layer FILE
     std::uint32_t frames = 36;
     std::uint32_t msaa = 4;
     float exposure = 0.0f;
@@ -151,6 +154,10 @@ Command registerRender(CLI::App& app) {
     cmd->add_flag("--exr", a->exr, "also write linear EXR frames");
     cmd->add_flag("--json", a->json, "print a JSON summary with per-frame GPU times");
     cmd->add_option("--cache", a->cache, "cache directory for the BRDF LUT (default $XDG_CACHE_HOME/heliograph)");
+    cmd->add_option("--variant", a->variants, "USD variant selection SET=NAME (repeatable)");
+    cmd->add_option("--variant-fallback", a->variantFallbacks,
+                    "USD variant fallback SET=NAME[,NAME...] for sets with no selection (repeatable; default none)");
+    cmd->add_option("--session-layer", a->sessionLayer, "USD layer composed over the scene's layers (a session layer)");
     addGpuOptions(*cmd, a->gpu);
 
     return [a]() {
@@ -189,7 +196,17 @@ Command registerRender(CLI::App& app) {
 
         // Everything that can fail on bad input happens before the first GPU call or file, and
         // before any warning is printed: a refusal is the only line on stderr.
-        scene::Scene scene = import::importScene(a->scene);
+        import::ImportOptions importOptions;
+        for (const auto& v : a->variants) {
+            auto [set, sel] = import::parseVariantSelection(v, "--variant");
+            importOptions.variantSelections[set] = sel;
+        }
+        for (const auto& v : a->variantFallbacks) {
+            auto [set, names] = import::parseVariantFallback(v, "--variant-fallback");
+            importOptions.variantFallbacks[set] = names;
+        }
+        importOptions.sessionLayer = a->sessionLayer;
+        scene::Scene scene = import::importScene(a->scene, importOptions);
         // A --camera that names no camera (the renderer would say so only after the bake).
         const render::BaseCamera camera = render::chooseCamera(scene, s, render::sceneSphere(scene));
         std::optional<image::LatLongImage> latlong;

@@ -15,24 +15,52 @@ using nlohmann::json;
 SceneFormat sceneFormat(const fs::path& path) {
     std::string ext = path.extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-    if (ext == ".usda" || ext == ".usd" || ext == ".usdz" || ext == ".usdc") return SceneFormat::Usd;
+    // .sdf: the extension of text layers before usda (OpenUSD reads them as usda).
+    if (ext == ".usda" || ext == ".usd" || ext == ".usdz" || ext == ".usdc" || ext == ".sdf") return SceneFormat::Usd;
     if (ext == ".gltf" || ext == ".glb") return SceneFormat::Gltf;
     return SceneFormat::Unknown;
 }
 
+usd::StageOptions usdStageOptions(const ImportOptions& options) {
+    usd::StageOptions o;
+    o.variantSelections = options.variantSelections;
+    o.variantFallbacks = options.variantFallbacks;
+    o.sessionLayer = options.sessionLayer;
+    o.assetRoot = options.assetRoot;
+    o.allowOutsideRoot = options.allowOutsideRoot;
+    return o;
+}
+
+std::pair<std::string, std::vector<std::string>> parseVariantFallback(const std::string& text, const std::string& flag) {
+    auto eq = text.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
+        throw InputError(flag, "expected SET=NAME[,NAME...], got '" + text + "'");
+    std::vector<std::string> names;
+    for (std::size_t at = eq + 1; at <= text.size();) {
+        auto comma = text.find(',', at);
+        std::string name = text.substr(at, comma == std::string::npos ? std::string::npos : comma - at);
+        if (name.empty()) throw InputError(flag, "empty variant name in '" + text + "'");
+        names.push_back(name);
+        if (comma == std::string::npos) break;
+        at = comma + 1;
+    }
+    return {text.substr(0, eq), names};
+}
+
+std::pair<std::string, std::string> parseVariantSelection(const std::string& text, const std::string& flag) {
+    auto eq = text.find('=');
+    if (eq == std::string::npos || eq == 0) throw InputError(flag, "expected SET=NAME, got '" + text + "'");
+    return {text.substr(0, eq), text.substr(eq + 1)};
+}
+
 scene::Scene importScene(const fs::path& path, const ImportOptions& options) {
     switch (sceneFormat(path)) {
-        case SceneFormat::Usd: {
-            usd::StageOptions o;
-            o.variantSelections = options.variantSelections;
-            o.assetRoot = options.assetRoot;
-            o.allowOutsideRoot = options.allowOutsideRoot;
-            return usd::importUsd(path, o);
-        }
+        case SceneFormat::Usd:
+            return usd::importUsd(path, usdStageOptions(options));
         case SceneFormat::Gltf:
             return gltf::importGltf(path, {options.assetRoot, options.allowOutsideRoot});
         default:
-            throw InputError(path.string(), "not a scene file (expected .usda, .usd, .usdz, .gltf or .glb)");
+            throw InputError(path.string(), "not a scene file (expected .usda, .usd, .usdz, .sdf, .gltf or .glb)");
     }
 }
 

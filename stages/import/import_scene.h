@@ -4,6 +4,7 @@
 #pragma once
 
 #include "formats/scene.h"
+#include "formats/usd/stage.h"
 
 #include <nlohmann/json.hpp>
 
@@ -15,9 +16,21 @@ namespace heliograph::import {
 
 struct ImportOptions {
     std::map<std::string, std::string> variantSelections;  // USD --variant set=selection
+    // USD --variant-fallback set=a,b: for a set with no selection, the first of these it has
+    // (OpenUSD's default: none).
+    std::map<std::string, std::vector<std::string>> variantFallbacks;
+    std::string sessionLayer;  // USD --session-layer FILE: stronger than the scene's layers
     std::string assetRoot;          // external files must resolve inside it (default: the scene's dir)
     bool allowOutsideRoot = false;  // --allow-outside-root
 };
+
+// The USD stage options these import options stand for.
+usd::StageOptions usdStageOptions(const ImportOptions& options);
+
+// "standin=render,anim" -> {"standin", {"render", "anim"}}; InputError naming `flag` otherwise.
+std::pair<std::string, std::vector<std::string>> parseVariantFallback(const std::string& text, const std::string& flag);
+// "shading=hero" -> {"shading", "hero"}; InputError naming `flag` otherwise.
+std::pair<std::string, std::string> parseVariantSelection(const std::string& text, const std::string& flag);
 
 enum class SceneFormat { Usd, Gltf, Unknown };
 SceneFormat sceneFormat(const std::filesystem::path& path);  // by extension

@@ -9,3 +9,7 @@ add_executable(crate_bench crate_bench.cpp ${CMAKE_SOURCE_DIR}/tests/formats/usd
                            ${CMAKE_SOURCE_DIR}/tests/formats/usd/usda_writer.cpp)
 target_include_directories(crate_bench PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(crate_bench PRIVATE heliograph_usd fmt::fmt)
+
+add_executable(composition_bench composition_bench.cpp)
+target_link_libraries(composition_bench PRIVATE heliograph_usd fmt::fmt)
+target_compile_definitions(composition_bench PRIVATE HELIOGRAPH_SHARED_DIR="${HELIOGRAPH_SHARED_DIR}")

@@ -33,6 +33,7 @@ MuseumResults readMuseumBaseline(const fs::path& file) {
     MuseumResults r;
     std::string line, section;
     MuseumPrim* prim = nullptr;
+    std::string property;  // the property path a property section's lines are about
     static const std::regex loading("^Loading @(.*)@$"), session("^Loading session @(.*)@$");
     static const std::regex composing("^Results for composing <(.*)>$"), vsel("^\\s*\\{(.*) = (.*)\\}$");
     while (std::getline(in, line)) {
@@ -42,9 +43,11 @@ MuseumResults readMuseumBaseline(const fs::path& file) {
         } else if (std::regex_match(line, m, loading)) {
             r.rootLayer = m[1];
         } else if (std::regex_match(line, m, composing)) {
-            r.prims.push_back({m[1], {}, {}, {}, {}, {}});
+            r.prims.push_back({m[1], {}, {}, {}, {}, {}, {}, {}, {}});
             prim = &r.prims.back();
             section.clear();
+        } else if (prim && !line.empty() && line[0] == '/' && line.back() == ':') {
+            property = line.substr(0, line.size() - 1);
         } else if (line.rfind("----", 0) == 0) {
             prim = nullptr;
             section.clear();
@@ -63,6 +66,14 @@ MuseumResults readMuseumBaseline(const fs::path& file) {
                 prim->prohibitedChildNames = pythonList(line);
             } else if (section == "Property names") {
                 prim->propertyNames = pythonList(line);
+            } else if (section == "Property stacks") {
+                std::string t = trim(line);
+                auto sp = t.find(' ');
+                prim->propertyStacks[property].emplace_back(t.substr(0, sp), trim(t.substr(sp)));
+            } else if (section == "Relationship targets") {
+                prim->relationshipTargets[property].push_back(trim(line));
+            } else if (section == "Attribute connections") {
+                prim->attributeConnections[property].push_back(trim(line));
             }
         }
     }
@@ -90,6 +101,17 @@ void describePrim(const usd::Stage& stage, const usd::Prim& prim, const fs::path
     p.childNames = names;
     p.prohibitedChildNames.assign(prohibited.begin(), prohibited.end());
     p.propertyNames = prim.propertyNames;
+    for (const auto& name : prim.propertyNames) {
+        const std::string propPath = prim.path.appendProperty(name).str();
+        auto stack = stage.propertyStack(prim, name);
+        if (stack.empty()) continue;
+        for (const auto& op : stack)
+            p.propertyStacks[propPath].emplace_back(
+                fs::path(op.layer->path).lexically_relative(rootDir).generic_string(), op.path.str());
+        const bool relationship = stack.front().spec->specType == usd::SpecType::Relationship;
+        for (const auto& t : relationship ? stage.relationshipTargets(prim, name) : stage.connections(prim, name))
+            (relationship ? p.relationshipTargets : p.attributeConnections)[propPath].push_back(t.str());
+    }
     out.prims.push_back(std::move(p));
     for (int c : prim.children) describePrim(stage, stage.prims()[c], rootDir, out);
 }
@@ -113,9 +135,27 @@ std::string stack(const std::vector<std::pair<std::string, std::string>>& v) {
     for (auto& [l, p] : v) s += fmt::format("\n    {:<20} {}", l, p);
     return s;
 }
+std::string targets(const std::vector<std::string>& v) {
+    std::string s;
+    for (auto& t : v) s += "\n    " + t;
+    return s;
+}
+
+// The first property whose entry differs, missing or extra included.
+template <class Map, class Print>
+std::string propertyDifference(const Map& expected, const Map& actual, const char* what, Print print) {
+    for (const auto& [path, e] : expected) {
+        auto it = actual.find(path);
+        if (it == actual.end()) return fmt::format("<{}> {}: expected{}\ncomposed none", path, what, print(e));
+        if (it->second != e) return fmt::format("<{}> {}: expected{}\ncomposed{}", path, what, print(e), print(it->second));
+    }
+    for (const auto& [path, a] : actual)
+        if (!expected.count(path)) return fmt::format("<{}> {}: expected none, composed{}", path, what, print(a));
+    return {};
+}
 }  // namespace
 
-std::string firstDifference(const MuseumResults& expected, const MuseumResults& actual) {
+std::string firstDifference(const MuseumResults& expected, const MuseumResults& actual, bool properties) {
     const std::size_t n = std::max(expected.prims.size(), actual.prims.size());
     for (std::size_t i = 0; i < n; ++i) {
         if (i >= expected.prims.size()) return fmt::format("extra prim <{}>", actual.prims[i].path);
@@ -138,6 +178,15 @@ std::string firstDifference(const MuseumResults& expected, const MuseumResults& 
         if (e.variantSelections != a.variantSelections)
             return fmt::format("<{}> variant selections differ ({} expected, {} composed)", e.path,
                                e.variantSelections.size(), a.variantSelections.size());
+        if (!properties) continue;
+        if (std::string d = propertyDifference(e.propertyStacks, a.propertyStacks, "property stack", stack); !d.empty())
+            return d;
+        if (std::string d = propertyDifference(e.relationshipTargets, a.relationshipTargets, "targets", targets);
+            !d.empty())
+            return d;
+        if (std::string d = propertyDifference(e.attributeConnections, a.attributeConnections, "connections", targets);
+            !d.empty())
+            return d;
     }
     return {};
 }
@@ -155,6 +204,15 @@ std::string formatMuseumResults(const MuseumResults& r) {
         if (!p.prohibitedChildNames.empty())
             o << "\nProhibited child names:\n     " << list(p.prohibitedChildNames) << "\n";
         if (!p.propertyNames.empty()) o << "\nProperty names:\n     " << list(p.propertyNames) << "\n";
+        if (!p.propertyStacks.empty()) o << "\nProperty stacks:";
+        for (auto& [path, s] : p.propertyStacks) o << "\n" << path << ":" << stack(s);
+        if (!p.propertyStacks.empty()) o << "\n";
+        if (!p.relationshipTargets.empty()) o << "\nRelationship targets:";
+        for (auto& [path, t] : p.relationshipTargets) o << "\n" << path << ":" << targets(t);
+        if (!p.relationshipTargets.empty()) o << "\n";
+        if (!p.attributeConnections.empty()) o << "\nAttribute connections:";
+        for (auto& [path, t] : p.attributeConnections) o << "\n" << path << ":" << targets(t);
+        if (!p.attributeConnections.empty()) o << "\n";
         o << "\n";
     }
     return o.str();

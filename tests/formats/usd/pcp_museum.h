@@ -19,6 +19,10 @@ struct MuseumPrim {
     std::vector<std::string> childNames;
     std::vector<std::string> prohibitedChildNames;
     std::vector<std::string> propertyNames;
+    // By property path ("/A.x"), sorted as the script prints them.
+    std::map<std::string, std::vector<std::pair<std::string, std::string>>> propertyStacks;
+    std::map<std::string, std::vector<std::string>> relationshipTargets;   // non-empty ones
+    std::map<std::string, std::vector<std::string>> attributeConnections;  // non-empty ones
 };
 
 struct MuseumResults {
@@ -35,7 +39,8 @@ MuseumResults describeForMuseum(const usd::Stage& stage);
 
 // The first difference between the two in what the issue compares (prim paths, prim stacks,
 // child names, prohibited names, property names, variant selections), or "" when they agree.
-std::string firstDifference(const MuseumResults& expected, const MuseumResults& actual);
+// With `properties`, property stacks, relationship targets and attribute connections too.
+std::string firstDifference(const MuseumResults& expected, const MuseumResults& actual, bool properties = true);
 
 // The results as the baseline files print them (for diffing by hand).
 std::string formatMuseumResults(const MuseumResults& r);

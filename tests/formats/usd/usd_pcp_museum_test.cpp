@@ -1,6 +1,7 @@
 // Every shared case of OpenUSD's Pcp composition museum composes as Pcp recorded it: the same
 // prims in the same order, and for each its prim stack (layer + spec path, strongest first),
-// child names, prohibited child names, property names and variant selections. Options follow
+// child names, prohibited child names, property names and variant selections; and, but for the
+// cases listed below, each property's stack, relationship targets and attribute connections. Options follow
 // each case's registration in OpenUSD's pxr/usd/pcp/CMakeLists.txt (testPcpCompositionResults
 // arguments and environment); the baselines come from Pcp's non-USD mode.
 #include <gtest/gtest.h>
@@ -22,11 +23,20 @@ struct MuseumCase {
     std::string name;      // testPcpMuseum_<name>.testenv
     std::string baseline;  // compositionResults_<baseline>.txt
 };
+void PrintTo(const MuseumCase& c, std::ostream* os) { *os << c.name; }
 
-// Cases that compose differently from Pcp's record, and why. Each is still composed (it must not
-// throw) and must still differ, so a fix shows up here.
-const std::map<std::string, std::string>& knownDifferences() {
-    static const std::map<std::string, std::string> m = {};
+// Cases whose property results (property stacks, relationship targets, attribute connections)
+// differ from Pcp's record, and why; their prims must still agree in full. Each must still
+// differ, so a fix shows up here. Pcp validates target paths in Pcp_TargetIndexBuilder
+// (pxr/usd/pcp/targetIndex.cpp); we translate targets through the map functions only.
+const std::map<std::string, std::string>& knownPropertyDifferences() {
+    static const std::map<std::string, std::string> m = {
+        {"BasicRelocateToAnimInterfaceAsNewRootPrim",
+         "a target authored in the referenced layer at a path that layer relocates (Path/Anim) is "
+         "dropped by Pcp as a target into a relocation source; we map it to the relocated prim"},
+        {"RelocateToNone",
+         "a target at a prim relocated to nowhere is dropped by Pcp; our map function still maps it"},
+    };
     return m;
 }
 
@@ -85,13 +95,14 @@ TEST_P(PcpMuseum, ComposesAsPcpRecorded) {
     if (const char* dump = std::getenv("HELIOGRAPH_MUSEUM_DUMP")) {
         std::ofstream(fs::path(dump) / (c.baseline + ".txt")) << test::formatMuseumResults(actual);
     }
-    std::string diff = test::firstDifference(expected, actual);
-    auto known = knownDifferences().find(c.name);
-    if (known == knownDifferences().end()) {
-        EXPECT_EQ(diff, "") << c.name << " differs from Pcp's record";
+    EXPECT_EQ(test::firstDifference(expected, actual, false), "") << c.name << "'s prims differ from Pcp's record";
+    std::string diff = test::firstDifference(expected, actual, true);
+    auto known = knownPropertyDifferences().find(c.name);
+    if (known == knownPropertyDifferences().end()) {
+        EXPECT_EQ(diff, "") << c.name << "'s properties differ from Pcp's record";
     } else {
-        EXPECT_NE(diff, "") << c.name << " now composes as Pcp did; remove it from knownDifferences (" << known->second
-                            << ")";
+        EXPECT_NE(diff, "") << c.name << " now composes as Pcp did; remove it from knownPropertyDifferences ("
+                            << known->second << ")";
     }
 }
 
