@@ -10,6 +10,7 @@
 #include "formats/usd/mtlx_layer.h"
 #include "formats/usd/stage.h"
 #include "pipeline/core/error.h"
+#include "tests/fuzz/fuzz_stage.h"
 #include "tests/fuzz/fuzz_support.h"
 
 namespace heliograph::fuzz {
@@ -35,12 +36,7 @@ int mtlx(const std::uint8_t* data, std::size_t size) {
     }
     try {
         writeScratch("fuzz.mtlx", text);
-        const auto path = writeScratch("root.usda", root);
-        usd::StageOptions options;
-        options.assetRoot = scratch().string();
-        auto stage = usd::Stage::open(path.string(), options);
-        scene::Scene s = usd::importStage(*stage);
-        (void)s;
+        importScratchStage(writeScratch("root.usda", root));
     } catch (const InputError&) {
     }
     return 0;

@@ -2,10 +2,9 @@
 // numeric arrays are lazy, so this is what reaches their decoders), then the layer as the root of
 // a stage (on a scratch copy) through composition and import. Seeded with the shared crate files.
 #include "formats/usd/crate.h"
-#include "formats/usd/import.h"
-#include "formats/usd/stage.h"
 #include "pipeline/core/error.h"
 #include "tests/formats/usd/layer_compare.h"
+#include "tests/fuzz/fuzz_stage.h"
 #include "tests/fuzz/fuzz_support.h"
 
 namespace heliograph::fuzz {
@@ -21,11 +20,7 @@ int usdc(const std::uint8_t* data, std::size_t size) {
         return 0;
     }
     try {
-        const auto path = writeScratch("fuzz.usdc", bytes);
-        usd::StageOptions options;
-        options.assetRoot = scratch().string();
-        auto stage = usd::Stage::open(path.string(), options);
-        scene::Scene s = usd::importStage(*stage);
+        scene::Scene s = importScratchStage(writeScratch("fuzz.usdc", bytes));
         refineSmallMeshes(s);
     } catch (const InputError&) {
     }

@@ -1,9 +1,8 @@
 // USDZ packages: the zip index from memory (UsdzPackage::fromBytes, every member's bytes), then
 // the package as a stage (Stage::open on a scratch copy) through import.
-#include "formats/usd/import.h"
-#include "formats/usd/stage.h"
 #include "formats/usd/usdz.h"
 #include "pipeline/core/error.h"
+#include "tests/fuzz/fuzz_stage.h"
 #include "tests/fuzz/fuzz_support.h"
 
 namespace heliograph::fuzz {
@@ -23,11 +22,7 @@ int usdz(const std::uint8_t* data, std::size_t size) {
         return 0;
     }
     try {
-        const auto path = writeScratch("fuzz.usdz", bytes);
-        usd::StageOptions options;
-        options.assetRoot = scratch().string();
-        auto stage = usd::Stage::open(path.string(), options);
-        scene::Scene s = usd::importStage(*stage);
+        scene::Scene s = importScratchStage(writeScratch("fuzz.usdz", bytes));
         refineSmallMeshes(s);
     } catch (const InputError&) {
     }
