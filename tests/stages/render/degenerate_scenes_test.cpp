@@ -58,6 +58,19 @@ protected:
             if (warnings) *warnings = r.warnings();
         }
     }
+
+    // An imported scene with nothing the renderer draws: no pixel drawn in either pass, and the
+    // renderer says why.
+    void expectOnlyBackground(const scene::Scene& scene, const RenderSettings& s) {
+        std::vector<std::string> warnings;
+        renderBothWays(
+            scene, s,
+            [&](const render::RenderedFrame& f, const char* pass) {
+                EXPECT_EQ(drawnPixels(f, s), 0u) << pass;
+            },
+            &warnings);
+        EXPECT_TRUE(anyWarningContains(warnings, "nothing to draw")) << ::testing::PrintToString(warnings);
+    }
 };
 
 // The usd-wg schema test's empty Mesh: a prim with no points and no faces.
@@ -101,15 +114,7 @@ TEST_F(DegenerateScenes, TheUsdWgEmptyMeshFileRendersTheBackground) {
     const fs::path file = assets / "usd/usd-wg/test_assets/schemaTests/usdGeom/meshes/empty_mesh/empty.usda";
     if (!fs::exists(file)) GTEST_SKIP() << file << " is absent";
     const scene::Scene scene = import::importScene(file);
-    RenderSettings s = smallSettings(16);
-    std::vector<std::string> warnings;
-    renderBothWays(
-        scene, s,
-        [&](const render::RenderedFrame& f, const char* pass) {
-            EXPECT_EQ(drawnPixels(f, s), 0u) << pass;
-        },
-        &warnings);
-    EXPECT_TRUE(anyWarningContains(warnings, "nothing to draw")) << ::testing::PrintToString(warnings);
+    expectOnlyBackground(scene, smallSettings(16));
 }
 
 // A USD layer of only Points and BasisCurves (gprims the renderer does not draw), imported.
@@ -134,14 +139,7 @@ def Xform "world"
     const scene::Scene scene = import::importScene(file);
     RenderSettings s = smallSettings(16);
     s.keyLight = true;
-    std::vector<std::string> warnings;
-    renderBothWays(
-        scene, s,
-        [&](const render::RenderedFrame& f, const char* pass) {
-            EXPECT_EQ(drawnPixels(f, s), 0u) << pass;
-        },
-        &warnings);
-    EXPECT_TRUE(anyWarningContains(warnings, "nothing to draw")) << ::testing::PrintToString(warnings);
+    expectOnlyBackground(scene, s);
 }
 
 TEST_F(DegenerateScenes, ZeroAreaTrianglesAreSkippedAndTheRestRenders) {
