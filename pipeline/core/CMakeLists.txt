@@ -1,6 +1,9 @@
-add_library(heliograph_core STATIC error.cpp atomic_file.cpp hash.cpp background_tasks.cpp version.cpp)
+add_library(heliograph_core STATIC error.cpp atomic_file.cpp hash.cpp background_tasks.cpp version.cpp module_loader.cpp)
 target_include_directories(heliograph_core PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(heliograph_core PUBLIC fmt::fmt TBB::tbb PRIVATE PkgConfig::XXHASH)
+target_link_libraries(heliograph_core PUBLIC fmt::fmt TBB::tbb ${CMAKE_DL_LIBS} PRIVATE PkgConfig::XXHASH)
 # version.h: every output names the version CMake knows, never a literal; on version.cpp alone,
 # so that a new version recompiles one file.
 set_source_files_properties(version.cpp PROPERTIES COMPILE_DEFINITIONS HELIOGRAPH_VERSION="${PROJECT_VERSION}")
+# Where modules (libheliograph_*.so) are looked for when they are not beside the executable:
+# test executables live in subdirectories of the build.
+set_source_files_properties(module_loader.cpp PROPERTIES COMPILE_DEFINITIONS HELIOGRAPH_MODULE_DIR="${CMAKE_BINARY_DIR}")

@@ -10,3 +10,4 @@ heliograph_test(heliograph_scene_codec_tests
   LIBS heliograph_scene heliograph_import
   LABELS unit)
 target_compile_definitions(heliograph_scene_codec_tests PRIVATE HELIOGRAPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_subdirectory(video)

@@ -1,0 +1,41 @@
+#include "formats/video/video_loader.h"
+
+#include <stdexcept>
+
+#include "formats/video/video_module.h"
+#include "pipeline/core/module_loader.h"
+
+namespace heliograph::video {
+namespace fs = std::filesystem;
+
+namespace {
+
+const VideoModule& module() {
+    using Entry = const VideoModule* (*)();
+    static const VideoModule* m = [] {
+        auto entry = reinterpret_cast<Entry>(moduleSymbol("libheliograph_video.so", "heliograph_video_module"));
+        const VideoModule* table = entry();
+        if (!table || table->abi != kVideoModuleAbi)
+            throw std::runtime_error("libheliograph_video.so is from another build of heliograph");
+        return table;
+    }();
+    return *m;
+}
+
+}  // namespace
+
+void encodeVideo(const fs::path& path, const VideoSettings& s, const FrameSource& source) {
+    std::string error = module().encode(path, s, source);
+    if (!error.empty()) throw std::runtime_error("encoding " + path.string() + ": " + error);
+}
+
+DecodedVideo decodeVideo(const fs::path& path) {
+    DecodedVideo v;
+    std::string error = module().decode(path, v);
+    if (!error.empty()) throw std::runtime_error("decoding " + path.string() + ": " + error);
+    return v;
+}
+
+std::string videoLibraryVersions() { return module().versions(); }
+
+}  // namespace heliograph::video

@@ -1,0 +1,24 @@
+// The boundary between the heliograph binary and the video module (libheliograph_video.so),
+// which alone links FFmpeg. The binary loads the module with dlopen on the first video it makes
+// (video_loader.h) and calls through this table; both sides are built from this header in the
+// same build, and `abi` guards against a stale module from another one.
+#pragma once
+
+#include "formats/video/video.h"
+
+namespace heliograph::video {
+
+inline constexpr int kVideoModuleAbi = 1;
+
+struct VideoModule {
+    int abi = kVideoModuleAbi;
+    // Each returns an empty string on success, else the error.
+    std::string (*encode)(const std::filesystem::path& path, const VideoSettings& s, const FrameSource& source);
+    std::string (*decode)(const std::filesystem::path& path, DecodedVideo& out);
+    std::string (*versions)();
+};
+
+}  // namespace heliograph::video
+
+// The module's one exported symbol.
+extern "C" const heliograph::video::VideoModule* heliograph_video_module();
