@@ -16,10 +16,16 @@ namespace heliograph::image {
 //        values past half-float range (suns of 1e5 and more) survive exactly.
 void writeExr(const std::filesystem::path& path, const FloatImage& image);
 
+// The same EXR in memory, as HALF (16-bit float) when `half`: embedded textures converted into
+// the rendering space (formats/colour) keep 11 bits of mantissa at a quarter of FLOAT's size.
+std::vector<std::uint8_t> encodeExr(const FloatImage& image, bool half);
+
 // path:     destination; written as PNG whatever its extension says.
 // rgba8:    width * height * channels bytes, row 0 = top.
 // channels: 1 (grey), 2 (grey + alpha), 3 (RGB) or 4 (RGBA).
 void writePng(const std::filesystem::path& path, const std::vector<std::uint8_t>& rgba8, int width,
               int height, int channels);
+// The same PNG in memory.
+std::vector<std::uint8_t> encodePng(const std::vector<std::uint8_t>& rgba8, int width, int height, int channels);
 
 }  // namespace heliograph::image

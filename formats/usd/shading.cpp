@@ -80,8 +80,13 @@ struct Converter {
         if (auto v = inputVec<4>(stage, tex, "inputs:bias")) s.bias = *v;
         std::string cs = "auto";
         if (auto v = inputValue(stage, tex, "inputs:sourceColorSpace", nullptr)) v->asString(cs);
+        // Unauthored, the colorSpace metadata of inputs:file (OpenUSD's per-attribute colour space)
+        // says; USD's auto is sRGB for 8-bit colour inputs and linear for float images (.exr, .hdr).
+        if (cs == "auto")
+            if (std::string d = declaredColorSpace(stage, tex, "inputs:file"); !d.empty()) cs = d;
+        const bool floatImage = ref.mimeType == "image/x-exr" || ref.mimeType == "image/vnd.radiance";
         ref.colorSpace = cs;
-        ref.srgb = cs == "sRGB" || (cs == "auto" && color && s.channel < 0);
+        ref.srgb = cs == "sRGB" || (cs == "auto" && color && s.channel < 0 && !floatImage);
         readSt(tex, ref);
         s.texture = std::move(ref);
         return s;

@@ -32,6 +32,7 @@ scene::Scene sample() {
     mat.metallicFactor = 1.0f;
     mat.normalTexture.path = "n.png";
     mat.baseColorTexture.bytes = {1, 2, 3};
+    mat.baseColorTexture.colorSpace = "acescg";
     s.materials.push_back(mat);
     s.instances.push_back({"/World/Cage", 0, glm::dmat4(2.0), -1});
     scene::Light l;
@@ -51,6 +52,7 @@ TEST(SceneCodec, RoundTripsEveryField) {
     EXPECT_EQ(encodeScene(d), bytes);
     EXPECT_EQ(d.meshes[0].subdivision.creaseSharpnesses[0], 3.5f);
     EXPECT_EQ(d.materials[0].baseColorTexture.bytes, (std::vector<std::uint8_t>{1, 2, 3}));
+    EXPECT_EQ(d.materials[0].baseColorTexture.colorSpace, "acescg");
     EXPECT_EQ(d.lights[0].textureFile, "studio.hdr");
     EXPECT_EQ(d.instances[0].worldTransform[0][0], 2.0);
     EXPECT_EQ(d.warnings, s.warnings);
