@@ -21,7 +21,7 @@ function(heliograph_test name)
   gtest_discover_tests(${name}
     DISCOVERY_TIMEOUT 120
     PROPERTIES LABELS "${T_LABELS}" TIMEOUT 600
-               ENVIRONMENT "XDG_RUNTIME_DIR=/tmp;HELIOGRAPH_VALIDATION=1")
+               ENVIRONMENT "XDG_RUNTIME_DIR=/tmp;HELIOGRAPH_VALIDATION=1;OCIO=")
 endfunction()
 
 add_subdirectory(pipeline)

@@ -11,3 +11,4 @@ heliograph_test(heliograph_scene_codec_tests
   LABELS unit)
 target_compile_definitions(heliograph_scene_codec_tests PRIVATE HELIOGRAPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_subdirectory(video)
+add_subdirectory(colour)

@@ -1,0 +1,57 @@
+#include "formats/colour/colour_loader.h"
+
+#include <stdexcept>
+
+#include "pipeline/core/error.h"
+#include "pipeline/core/module_loader.h"
+
+namespace heliograph::colour {
+namespace fs = std::filesystem;
+
+namespace {
+
+const ColourModule& module() {
+    using Entry = const ColourModule* (*)();
+    static const ColourModule* m = [] {
+        auto entry = reinterpret_cast<Entry>(moduleSymbol("libheliograph_colour.so", "heliograph_colour_module"));
+        const ColourModule* table = entry();
+        if (!table || table->abi != kColourModuleAbi)
+            throw std::runtime_error("libheliograph_colour.so is from another build of heliograph");
+        return table;
+    }();
+    return *m;
+}
+
+// An OCIO failure on a user's config is bad input (the config names the file); on the
+// built-in one it is ours.
+void raise(const fs::path& config, const std::string& error) {
+    if (error.empty()) return;
+    if (config.empty()) throw std::runtime_error("OpenColorIO (built-in config): " + error);
+    throw InputError(config.string(), error);
+}
+
+}  // namespace
+
+ConfigInfo describeConfig(const fs::path& config) {
+    if (!config.empty() && !fs::is_regular_file(config)) throw InputError(config.string(), "no such OCIO config");
+    ConfigInfo info;
+    raise(config, module().describe(config.string(), info));
+    return info;
+}
+
+void toRenderingSpace(const fs::path& config, const std::string& space, float* rgba, std::size_t pixels) {
+    raise(config, module().toRendering(config.string(), space, rgba, pixels));
+}
+
+void toDisplay(const fs::path& config, const std::string& display, const std::string& view, float* rgba,
+               std::size_t pixels) {
+    raise(config, module().toDisplay(config.string(), display, view, rgba, pixels));
+}
+
+std::string displayCacheId(const fs::path& config, const std::string& display, const std::string& view) {
+    std::string id;
+    raise(config, module().displayCacheId(config.string(), display, view, id));
+    return id;
+}
+
+}  // namespace heliograph::colour
