@@ -133,14 +133,14 @@ VkSampler TextureCache::sampler(scene::Wrap s, scene::Wrap t) {
     return samplers_[key] = out;
 }
 
-std::shared_ptr<const gpu::Texture> TextureCache::upload(const std::vector<std::uint8_t>& rgba8, std::uint32_t w,
-                                                         std::uint32_t h, bool srgb) {
+std::shared_ptr<const gpu::Texture> TextureCache::upload(std::span<const std::uint8_t> texels, std::uint32_t w,
+                                                         std::uint32_t h, VkFormat format) {
     const std::uint32_t mips = gpu::fullMipCount(w, h);
     auto tex =
-        pool_->alloc2D(w, h, srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM, mips,
+        pool_->alloc2D(w, h, format, mips,
                        VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT);
-    gpu::Buffer staging(device_, rgba8.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
-    staging.write(std::span<const std::uint8_t>(rgba8));
+    gpu::Buffer staging(device_, texels.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
+    staging.write(texels);
     device_->submitAndWait([&](VkCommandBuffer cmd) {
         gpu::imageBarrier(cmd, *tex, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL);
         gpu::copyBufferToTexture(cmd, staging, 0, *tex, 0);
@@ -166,7 +166,8 @@ std::shared_ptr<const gpu::Texture> TextureCache::upload(const std::vector<std::
 }
 
 GpuTexture TextureCache::white() {
-    if (!white_) white_ = upload(std::vector<std::uint8_t>(4, 255), 1, 1, false);
+    const std::uint8_t one[4] = {255, 255, 255, 255};
+    if (!white_) white_ = upload(one, 1, 1, VK_FORMAT_R8G8B8A8_UNORM);
     return {white_, sampler(scene::Wrap::Repeat, scene::Wrap::Repeat)};
 }
 
@@ -195,7 +196,12 @@ const GpuTexture* TextureCache::get(const scene::TextureRef& ref, std::vector<st
                                                "texels a side)",
                                                ref.path.empty() ? std::string("(embedded)") : ref.path,
                                                img.sourceWidth, img.sourceHeight, img.width, img.height, maxSide));
-            tex = upload(img.rgba8, img.width, img.height, ref.srgb);
+            if (!img.rgba16f.empty())
+                tex = upload({reinterpret_cast<const std::uint8_t*>(img.rgba16f.data()), img.rgba16f.size() * 2},
+                             img.width, img.height, VK_FORMAT_R16G16B16A16_SFLOAT);
+            else
+                tex = upload(img.rgba8, img.width, img.height,
+                             ref.srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM);
         } catch (const InputError& e) {
             warnings.push_back(fmt::format("texture {} is unusable ({}); the material uses its factor instead",
                                            ref.path.empty() ? std::string("(embedded)") : ref.path, e.what()));

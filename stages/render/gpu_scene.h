@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <span>
 #include <vector>
 
 #include "formats/scene.h"
@@ -81,8 +82,9 @@ public:
 
 private:
     VkSampler sampler(scene::Wrap s, scene::Wrap t);
-    std::shared_ptr<const gpu::Texture> upload(const std::vector<std::uint8_t>& rgba8, std::uint32_t w, std::uint32_t h,
-                                               bool srgb);
+    // texels: w * h RGBA texels of `format` (RGBA8 UNORM / SRGB, or RGBA16F).
+    std::shared_ptr<const gpu::Texture> upload(std::span<const std::uint8_t> texels, std::uint32_t w, std::uint32_t h,
+                                               VkFormat format);
 
     std::shared_ptr<const gpu::Device> device_;
     std::shared_ptr<gpu::TexturePool> pool_;

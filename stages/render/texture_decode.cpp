@@ -3,6 +3,7 @@
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
+#include <glm/gtc/packing.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -19,6 +20,7 @@ std::string extensionFor(const scene::TextureRef& ref) {
     if (ref.mimeType == "image/png") return ".png";
     if (ref.mimeType == "image/jpeg") return ".jpg";
     if (ref.mimeType == "image/webp") return ".webp";
+    if (ref.mimeType == "image/x-exr") return ".exr";  // e.g. a texture formats/colour converted
     std::string p = ref.path;
     if (auto b = p.rfind(']'); b != std::string::npos && b + 1 == p.size()) p.pop_back();  // "pkg.usdz[a/b.png]"
     auto dot = p.rfind('.');
@@ -79,14 +81,19 @@ void readRows(OIIO::ImageInput& in, const std::string& name, int y0, int y1, int
             name, "cannot decode image pixels (truncated or corrupt): " + (error.empty() ? "unknown error" : error));
 }
 
-// One output texel from the float channels `p` of a source pixel (or box average).
-void store(const float* p, int ch, std::uint8_t* o) {
-    if (ch <= 2) {
-        o[0] = o[1] = o[2] = quantize(p[0]);
-        o[3] = ch == 2 ? quantize(p[1]) : 255;
+std::uint16_t half(float v) { return static_cast<std::uint16_t>(glm::packHalf1x16(std::isfinite(v) ? v : 0.0f)); }
+
+// Output texel `i` from the float channels `p` of a source pixel (or box average): quantised
+// to RGBA8, or kept as half floats for float images.
+void store(const float* p, int ch, DecodedImage& d, std::size_t i) {
+    const float r = p[0], g = ch <= 2 ? p[0] : p[1], b = ch <= 2 ? p[0] : p[2];
+    const float a = ch == 2 ? p[1] : ch == 4 ? p[3] : 1.0f;
+    if (!d.rgba16f.empty()) {
+        std::uint16_t* o = &d.rgba16f[i * 4];
+        o[0] = half(r), o[1] = half(g), o[2] = half(b), o[3] = half(a);
     } else {
-        o[0] = quantize(p[0]), o[1] = quantize(p[1]), o[2] = quantize(p[2]);
-        o[3] = ch == 4 ? quantize(p[3]) : 255;
+        std::uint8_t* o = &d.rgba8[i * 4];
+        o[0] = quantize(r), o[1] = quantize(g), o[2] = quantize(b), o[3] = quantize(a);
     }
 }
 
@@ -110,21 +117,22 @@ void reduceBand(const float* rows, int bandRows, int width, int ch, int factor, 
             s[c] /= float(count[ox]);
             if (srgb && c < colour) s[c] = linearToSrgb(s[c]);
         }
-        store(s, ch, &d.rgba8[(std::size_t(oy) * d.width + ox) * 4]);
+        store(s, ch, d, std::size_t(oy) * d.width + ox);
     }
 }
 
 // EXIF/TIFF orientations 2..4 (mirror, 180 degrees, flip) applied to the decoded texels.
-void reorient(DecodedImage& d, int orientation) {
-    auto texel = [&](std::uint32_t x, std::uint32_t y) { return &d.rgba8[(std::size_t(y) * d.width + x) * 4]; };
+template <typename T>
+void reorient(std::vector<T>& texels, std::uint32_t width, std::uint32_t height, int orientation) {
+    auto texel = [&](std::uint32_t x, std::uint32_t y) { return &texels[(std::size_t(y) * width + x) * 4]; };
     const bool mirrorX = orientation == 2 || orientation == 3, mirrorY = orientation == 3 || orientation == 4;
     if (mirrorY)
-        for (std::uint32_t y = 0; y < d.height / 2; ++y)
-            std::swap_ranges(texel(0, y), texel(0, y) + std::size_t(d.width) * 4, texel(0, d.height - 1 - y));
+        for (std::uint32_t y = 0; y < height / 2; ++y)
+            std::swap_ranges(texel(0, y), texel(0, y) + std::size_t(width) * 4, texel(0, height - 1 - y));
     if (mirrorX)
-        for (std::uint32_t y = 0; y < d.height; ++y)
-            for (std::uint32_t x = 0; x < d.width / 2; ++x)
-                std::swap_ranges(texel(x, y), texel(x, y) + 4, texel(d.width - 1 - x, y));
+        for (std::uint32_t y = 0; y < height; ++y)
+            for (std::uint32_t x = 0; x < width / 2; ++x)
+                std::swap_ranges(texel(x, y), texel(x, y) + 4, texel(width - 1 - x, y));
 }
 
 }  // namespace
@@ -143,7 +151,8 @@ DecodedImage decodeTexture(const scene::TextureRef& ref, std::uint32_t maxSide) 
     d.sourceWidth = std::uint32_t(spec.width), d.sourceHeight = std::uint32_t(spec.height);
     d.width = std::uint32_t((spec.width + factor - 1) / factor);
     d.height = std::uint32_t((spec.height + factor - 1) / factor);
-    d.rgba8.resize(std::size_t(d.width) * d.height * 4);
+    if (spec.format.is_floating_point()) d.rgba16f.resize(std::size_t(d.width) * d.height * 4);
+    else d.rgba8.resize(std::size_t(d.width) * d.height * 4);
     // Bands of whole boxes, and of whole tiles for tiled files; a few MiB of floats at most.
     const int tile = spec.tile_width > 0 ? std::max(1, spec.tile_height) : 1;
     const int band = std::lcm(factor, tile) * std::max(1, 64 / std::lcm(factor, tile));
@@ -156,13 +165,14 @@ DecodedImage decodeTexture(const scene::TextureRef& ref, std::uint32_t maxSide) 
             const float* box = rows.data() + std::size_t(b - y0) * spec.width * ch;
             if (factor == 1) {
                 for (int x = 0; x < spec.width; ++x)
-                    store(box + std::size_t(x) * ch, ch, &d.rgba8[(std::size_t(b) * d.width + x) * 4]);
+                    store(box + std::size_t(x) * ch, ch, d, std::size_t(b) * d.width + x);
             } else {
                 reduceBand(box, bandRows, spec.width, ch, factor, ref.srgb, d, std::uint32_t(b / factor));
             }
         }
     }
-    reorient(d, image.orientation);
+    reorient(d.rgba8, d.width, d.height, image.orientation);
+    reorient(d.rgba16f, d.width, d.height, image.orientation);
     return d;
 }
 
