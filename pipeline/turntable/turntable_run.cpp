@@ -229,7 +229,7 @@ TurntableResult runTurntables(const TurntableOptions& o) {
         pp.color = w.env.color;
         pp.rotation = w.env.rotation;
         pp.ambient = rs.ambient;
-        w.publish = graph.add(std::make_shared<publish::PublishStage>(pp), {renderNode, w.bake, w.lut}, mine);
+        w.publish = graph.add(std::make_shared<publish::PublishStage>(pp), {renderNode, w.bake, w.lut, std::nullopt}, mine);  // no video yet
         w.planned = true;
         sinks.push_back(w.publish);
     }

@@ -3,6 +3,8 @@
 #include "pipeline/core/atomic_file.h"
 #include "pipeline/core/hash.h"
 #include "pipeline/engine/field_json.h"
+#include "formats/image/image_reader.h"
+#include "stages/publish/environment_thumbnail.h"
 #include "stages/publish/layers.h"
 
 #include <fmt/format.h>
@@ -37,6 +39,7 @@ engine::Value PublishStage::run(const engine::Inputs& in, engine::StageContext& 
     const engine::ArtifactReader& render = *in.artifact(0);
     const engine::ArtifactReader* env = in.artifact(1);
     const engine::ArtifactReader* lut = in.artifact(2);
+    const engine::ArtifactReader* video = in.artifact(3);
     fs::create_directories(p_.outDir);
     StagedDirectory staged(sceneDir());
     json files = json::object();
@@ -52,6 +55,9 @@ engine::Value PublishStage::run(const engine::Inputs& in, engine::StageContext& 
     json info = json::parse(render.readText("render.json"));
     for (const auto& f : render.files())
         if (f.starts_with("frames/") || f == "contact_sheet.png") put(f, render.read(f));
+    if (video)
+        for (const auto& f : video->files())
+            if (f.starts_with("turntable.")) put(f, video->read(f));
 
     TurntableLayer t;
     t.assetPath = p_.assetPath;
@@ -88,6 +94,8 @@ engine::Value PublishStage::run(const engine::Inputs& in, engine::StageContext& 
             hash = env->fileHash(name);
         };
         copy("radiance.exr", l.radianceFile, l.radianceHash);
+        const auto radiance = env->read("radiance.exr");
+        put("ibl/environment.png", environmentThumbnail(image::readImageBytes(radiance, "radiance.exr", ".exr")));
         copy("env_cube.ktx2", l.environmentFile, l.environmentHash);
         copy("irradiance.ktx2", l.irradianceFile, l.irradianceHash);
         copy("prefiltered.ktx2", l.specularFile, l.specularHash);

@@ -1,5 +1,6 @@
 // Publish: one scene's turntable into OUT/<stem>/:
 //   frames/frame_####.png, contact_sheet.png      (copied from the RenderScene artifact)
+//   turntable.mp4 | .webm | .gif                  (copied from the EncodeVideo artifact, if any)
 //   ibl/radiance.exr, ibl/*.ktx2                  (copied from the environment and LUT artifacts)
 //   turntable.usda, lighting.usda                 (layers.h)
 //   publish.json                                  (the key it was published for, every file's hash)
@@ -58,7 +59,7 @@ public:
     std::uint32_t version() const override { return 1; }
     std::vector<engine::PinSpec> inputPins() const override {
         return {engine::artifactPin("render"), engine::artifactPin("environment", true),
-                engine::artifactPin("brdf_lut", true)};
+                engine::artifactPin("brdf_lut", true), engine::artifactPin("video", true)};
     }
     const std::type_info& outputType() const override { return typeid(nlohmann::json); }
     void describe(engine::KeyBuilder& key) const override;
