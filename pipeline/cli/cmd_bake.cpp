@@ -1,19 +1,16 @@
 // heliograph bake: one environment (an HDR / EXR lat-long, or a procedural SkyLight) into the
-// four IBL products, a manifest, and optionally EXR previews.
+// four IBL products, a manifest, and optionally EXR previews: the options parsed and checked
+// here, the work done by pipeline/turntable/environment_bake.h through the engine and its cache.
 #include <fmt/format.h>
 
 #include <chrono>
 #include <cstdio>
 #include <iostream>
 
-#include "formats/image/latlong_loader.h"
 #include "pipeline/cli/commands.h"
 #include "pipeline/core/error.h"
-#include "pipeline/core/hash.h"
-#include "stages/bake/bake_products.h"
-#include "stages/bake/baker.h"
-#include "stages/bake/error_estimate.h"
-#include "stages/bake/lut_cache.h"
+#include "pipeline/turntable/environment_bake.h"
+#include "pipeline/turntable/turntable_config.h"
 #include "stages/bake/sky_params.h"
 
 namespace heliograph::cli {
@@ -33,6 +30,7 @@ struct BakeArgs {
     bool exr = false;
     bool json = false;
     bool noErrorEstimate = false;
+    bool force = false;
     bake::BakeSettings s;
     GpuOptions gpu;
 };
@@ -67,10 +65,12 @@ Command registerBake(CLI::App& app) {
                                   "BRDF LUT samples per texel (sampled) or nodes per axis (quadrature)");
     cmd->add_option("--lut-method", a->lutMethod, "sampled | quadrature");
     cmd->add_option("--prefilter", a->prefilterMethod,
-                    "sampled (filtered importance sampling; default) | hybrid (exact sums where roughness >= 0.5)")
+                    "hybrid (exact sums over a 32^2 mip where the mip is at most 16^2, filtered importance sampling "
+                    "elsewhere; default) | sampled (filtered importance sampling at every mip)")
         ->check(CLI::IsMember({"sampled", "hybrid"}));
     cmd->add_option("--irradiance", a->irradianceMethod,
-                    "exact (sum over the 32^2 mip; default) | sampled | sh (3-band spherical harmonics, deringed)")
+                    "exact (sum over every texel of the 16^2 mip; default) | sampled | sh (3-band spherical "
+                    "harmonics, deringed)")
         ->check(CLI::IsMember({"exact", "sampled", "sh"}));
     auto* light = cmd->add_option("--light-texels", a->s.maxLightTexels,
                                   "bright texels summed exactly in sampled mips (default 1024; 0 = off)");
@@ -83,7 +83,8 @@ Command registerBake(CLI::App& app) {
     cmd->add_flag("--json", a->json, "print the manifest (environment.json) to stdout");
     cmd->add_flag("--no-error-estimate", a->noErrorEstimate,
                   "skip measuring the products against an fp64 reference (saves ~0.1 s)");
-    cmd->add_option("--cache", a->cache, "cache directory for the BRDF LUT (default $XDG_CACHE_HOME/heliograph)");
+    cmd->add_option("--cache", a->cache, "artifact cache directory (default $XDG_CACHE_HOME/heliograph)");
+    cmd->add_flag("--force", a->force, "replace the output directory even if it holds files Heliograph did not write");
     addGpuOptions(*cmd, a->gpu);
 
     return [a, cube, isize, isamp, samp, mips, lsize, lsamp, inten, rot, light, lobe]() {
@@ -116,80 +117,61 @@ Command registerBake(CLI::App& app) {
             s.lutMethod = parseLutMethod(a->lutMethod);
             if (!lsamp->count()) s.lutSamples = bake::BakeSettings::defaultLutSamples(s.lutMethod);
         }
-        if (s.cubeSize && (s.cubeSize & (s.cubeSize - 1)))
-            throw InputError("--cube-size", fmt::format("{} is not a power of two", s.cubeSize));
+        // The same rules as run's and render's for the same options (turntable_config.h).
+        if (cube->count()) turntable::checkCubeSize(s.cubeSize, "--cube-size");
         if (s.irradianceSize == 0 || s.irradianceSamples == 0 || s.prefilterSamples == 0 || s.lutSize == 0 ||
             s.lutSamples == 0)
             throw InputError("bake", "sizes and sample counts must be positive");
+        turntable::checkFinite(s.intensity, "--intensity");
         if (!(s.intensity >= 0.0f)) throw InputError("--intensity", "must be a non-negative number");
+        turntable::checkFinite(s.rotateDegrees, "--rotate");
+        turntable::checkFinite(s.lobeTexels, "--lobe-texels");
+        if (s.lobeTexels < 0) throw InputError("--lobe-texels", "must not be negative");
 
         auto wallStart = std::chrono::steady_clock::now();
-        bake::SourceInfo info;
-        std::optional<image::LatLongImage> latlong;
-        std::optional<bake::SkyParams> sky;
+        turntable::EnvironmentBakeRequest rq;
         if (!a->source.empty()) {
-            latlong = image::loadLatLong(a->source);
-            info.type = "latlong";
-            info.path = fs::absolute(a->source).lexically_normal().string();
-            info.contentHash = hashFile(a->source);
-            info.width = latlong->image.width;
-            info.height = latlong->image.height;
-            const auto& r = latlong->repairs;
-            info.repairs = bake::repairsJson(r);
-            if (r.total())
-                std::fprintf(
-                    stderr,
-                    "warning: %s: replaced %llu bad pixel values (NaN %llu, +Inf %llu, -Inf %llu, negative %llu)\n",
-                    a->source.c_str(), (unsigned long long)r.total(), (unsigned long long)r.nan,
-                    (unsigned long long)r.posInf, (unsigned long long)r.negInf, (unsigned long long)r.negative);
+            rq.environment.kind = turntable::EnvironmentSpec::Kind::File;
+            rq.environment.file = fs::absolute(a->source).lexically_normal();
+            std::error_code ec;
+            if (!fs::is_regular_file(rq.environment.file, ec)) throw InputError(a->source, "no such file");
         } else {
+            rq.environment.kind = turntable::EnvironmentSpec::Kind::Sky;
             try {
-                sky = bake::parseSkyParams(a->sky);
+                rq.environment.sky = bake::parseSkyParams(a->sky).canonical();
             } catch (const std::invalid_argument& e) {
                 throw InputError("--sky", e.what());
             }
-            info.type = "sky";
-            info.skyParameters = sky->canonical();
         }
-
-        auto device = gpu::Device::create({a->gpu.device, a->gpu.validation});
-        auto pool = std::make_shared<gpu::TexturePool>(device);
-        bake::Baker baker(device, pool);
-        fs::path cacheDir = a->cache.empty() ? bake::defaultCacheDir() : fs::path(a->cache);
-        bake::LutLookup lut = bake::loadOrBakeLut(baker, s, cacheDir);
-        bake::BakeResult result = latlong ? baker.bakeLatLong(latlong->image.pixels.data(), latlong->image.width,
-                                                              latlong->image.height, s, lut.lut, a->source)
-                                          : baker.bakeSky(*sky, s, lut.lut);
-        result.passes.push_back(lut.timing);
-        if (sky) {
-            info.width = 4 * result.plan.cubeSize;
-            info.height = 2 * result.plan.cubeSize;
-        }
-        nlohmann::json extra = {
-            {"brdf_lut_cache", {{"key", lut.key}, {"hit", lut.fromCache}, {"file", lut.file.string()}}}};
-        if (!a->noErrorEstimate) {
-            auto start = std::chrono::steady_clock::now();
-            bake::HostTexture src = baker.readback(*result.source);
-            bake::reference::LatLong ll{src.width, src.height, std::move(src.levels[0])};
-            // A 256-wide reference: 1.4 degree pixels resolve even the r = 0.25 lobe (7 degrees) and
-            // cost a quarter of a 512-wide one.
-            auto errors = bake::estimateErrors(baker, result, s, ll, 48, 256);
-            extra["error_estimate"] = bake::errorsJson(errors, 256);
-            extra["error_estimate"]["wall_ms"] =
-                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-        }
-        nlohmann::json manifest = bake::writeBakeProducts(a->output, baker, result, s, info, {a->exr}, extra);
+        rq.settings = s;
+        rq.errorTexels = a->noErrorEstimate ? 0 : 48;
+        rq.exr = a->exr;
+        rq.out = a->output;
+        rq.force = a->force;
+        rq.cache = a->cache;
+        rq.device = {a->gpu.device, a->gpu.validation};
+        turntable::EnvironmentBake result = turntable::bakeEnvironment(rq);
+        for (const auto& w : result.warnings) std::fprintf(stderr, "heliograph: warning: %s\n", w.c_str());
+        nlohmann::json& manifest = result.manifest;
+        const std::uint32_t mipsBaked = manifest["parameters"]["prefiltered_mips"].get<std::uint32_t>();
+        if (mips->count() && s.mips != mipsBaked)
+            std::fprintf(stderr, "heliograph: warning: --mips %u: more prefiltered levels than a %u^2 cube has; baked %u\n",
+                         s.mips, manifest["parameters"]["cube_size"].get<std::uint32_t>(), mipsBaked);
         double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
         if (a->json) {
             manifest["timings"]["total_wall_s"] = wall;
             std::cout << manifest.dump(2) << "\n";
         } else {
-            std::cout << fmt::format("baked {} -> {} on {} in {:.2f} s (cube {}, {} prefiltered mips, LUT {})\n",
-                                     a->source.empty() ? "SkyLight" : a->source, a->output, device->info().name, wall,
-                                     result.plan.cubeSize, result.plan.prefilteredMips,
-                                     lut.fromCache ? "from cache" : "baked");
-            for (const auto& p : result.passes)
-                std::cout << fmt::format("  {:<24} gpu {:8.1f} ms   wall {:8.1f} ms\n", p.name, p.gpuMs, p.wallMs);
+            std::cout << fmt::format("baked {} -> {} on {} in {:.2f} s (cube {}, {} prefiltered mips, LUT {}){}\n",
+                                     a->source.empty() ? "SkyLight" : a->source, a->output,
+                                     manifest["device"]["name"].get<std::string>(), wall,
+                                     manifest["parameters"]["cube_size"].get<std::uint32_t>(),
+                                     manifest["parameters"]["prefiltered_mips"].get<std::uint32_t>(),
+                                     result.lutFromCache ? "from cache" : "baked",
+                                     result.fromCache ? " (products from the cache)" : "");
+            for (const auto& p : manifest["timings"]["passes"])
+                std::cout << fmt::format("  {:<24} gpu {:8.1f} ms   wall {:8.1f} ms\n", p["pass"].get<std::string>(),
+                                         p["gpu_ms"].get<double>(), p["wall_ms"].get<double>());
             if (manifest.contains("error_estimate"))
                 for (const auto& e : manifest["error_estimate"]["products"])
                     std::cout << fmt::format("  error {:<12} mip {} (r {:.2f})  mean {:.2f}%  max {:.2f}%\n",
@@ -197,7 +179,7 @@ Command registerBake(CLI::App& app) {
                                              e["roughness"].get<double>(), 100 * e["mean_relative"].get<double>(),
                                              100 * e["max_relative"].get<double>());
         }
-        return gpuExitStatus(*device);
+        return result.device ? gpuExitStatus(*result.device) : 0;
     };
 }
 

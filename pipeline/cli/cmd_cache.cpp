@@ -2,7 +2,6 @@
 #include "pipeline/cli/commands.h"
 #include "pipeline/core/error.h"
 #include "pipeline/engine/artifact_cache.h"
-#include "stages/bake/lut_cache.h"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -46,7 +45,26 @@ Command registerCache(CLI::App& app) {
     }
 
     return [a, stats, verify, gc]() {
-        engine::ArtifactCache cache(a->cache.empty() ? bake::defaultCacheDir() : std::filesystem::path(a->cache));
+        std::uint64_t max = 0;
+        if (gc->parsed()) {
+            // Options first, before anything is read.
+            try {
+                max = engine::parseByteSize(a->maxSize);
+            } catch (const std::exception&) {
+                throw InputError("--max-size", "expected a size such as 2G, 500M, 100k or a byte count, not '" +
+                                                   a->maxSize + "'");
+            }
+        }
+        const std::filesystem::path root = a->cache.empty() ? engine::defaultCacheDir() : std::filesystem::path(a->cache);
+        // Looking at a cache never makes one: a mistyped --cache is a mistake, not a new cache.
+        std::error_code ec;
+        if (!a->cache.empty() && !std::filesystem::is_directory(root, ec))
+            throw InputError("--cache", root.string() + " is not a directory");
+        if (a->cache.empty() && !std::filesystem::is_directory(root, ec)) {
+            std::cout << fmt::format("{}: no cache yet (0 entries)\n", root.string());
+            return 0;
+        }
+        engine::ArtifactCache cache(root);
         if (stats->parsed()) {
             std::map<std::string, std::pair<std::size_t, std::uint64_t>> byStage;
             std::uint64_t total = 0;
@@ -83,12 +101,6 @@ Command registerCache(CLI::App& app) {
             else std::cout << fmt::format("{} entries verified, {} damaged{}\n", findings.size(), bad,
                                           bad && a->repair ? " (removed)" : "");
             return bad ? 1 : 0;
-        }
-        std::uint64_t max;
-        try {
-            max = engine::parseByteSize(a->maxSize);
-        } catch (const std::exception& e) {
-            throw InputError("--max-size", e.what());
         }
         auto evicted = cache.gc(max);
         std::uint64_t freed = 0;

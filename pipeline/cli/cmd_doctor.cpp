@@ -1,6 +1,7 @@
 // heliograph doctor: what Vulkan sees and the limits and formats the bake and renderer rely on.
 #include "pipeline/cli/commands.h"
 #include "pipeline/gpu/device.h"
+#include "pipeline/gpu/texture_pool.h"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -94,7 +95,9 @@ Command registerDoctor(CLI::App& app) {
                                  device->validationEnabled() ? "on" : "off (--validation or HELIOGRAPH_VALIDATION=1)");
         std::cout << "limits:\n";
         for (auto& [k, v] : j["limits"].items()) std::cout << fmt::format("  {:<36} {}\n", k, v.dump());
-        std::cout << fmt::format("  heap budget for textures             {:.0f} MiB\n",
+        // What the bake and the renderer may allocate (TexturePool's budget), not the whole heap.
+        std::cout << fmt::format("  texture budget                       {:.0f} MiB (of a {:.0f} MiB heap)\n",
+                                 gpu::TexturePool(device).budget() / 1048576.0,
                                  device->deviceLocalHeapBytes() / 1048576.0);
         std::cout << "formats (optimal tiling):\n";
         for (auto& [k, v] : j["formats"].items())

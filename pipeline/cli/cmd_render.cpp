@@ -1,6 +1,6 @@
 // heliograph render: a PBR turntable of one scene, lit by --env HDR, --sky PARAMS, the scene's
-// DomeLight, or (none of them) a constant ambient colour. Frames, optional EXRs and a contact
-// sheet are written into a staging directory and moved into place only when all succeeded.
+// DomeLight, or (none of them) a constant ambient colour: the options parsed and checked here,
+// the work done by pipeline/turntable/scene_render.h through the engine and its cache.
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -12,18 +12,10 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "formats/image/image_writers.h"
-#include "formats/image/latlong_loader.h"
 #include "pipeline/cli/commands.h"
-#include "pipeline/core/atomic_file.h"
-#include "pipeline/core/background_tasks.h"
 #include "pipeline/core/error.h"
-#include "stages/bake/baker.h"
-#include "stages/bake/lut_cache.h"
+#include "pipeline/turntable/scene_render.h"
 #include "stages/bake/sky_params.h"
-#include "stages/import/import_scene.h"
-#include "stages/render/turntable.h"
-#include "stages/render/view_setup.h"
 #include "stages/subdivide/refine.h"
 
 namespace heliograph::cli {
@@ -50,10 +42,12 @@ struct RenderArgs {
     std::uint32_t frames = 36;
     std::uint32_t msaa = 4;
     float exposure = 0.0f;
-    bool keyLight = true;
+    bool keyLightOn = false, keyLightOff = false;
+    std::uint32_t startFrame = 1;
     bool shadows = true;
     bool exr = false;
     bool json = false;
+    bool force = false;
     render::RenderSettings s;
     GpuOptions gpu;
 };
@@ -84,19 +78,6 @@ glm::vec3 parseColor(const std::string& text) {
     return {r, g, b};
 }
 
-// The scene's first DomeLight, if any.
-const scene::Light* domeLight(const scene::Scene& s) {
-    for (const auto& l : s.lights)
-        if (l.type == scene::LightType::Dome) return &l;
-    return nullptr;
-}
-
-glm::mat3 rotationOf(const glm::dmat4& m) {
-    glm::mat3 r(m);
-    for (int i = 0; i < 3; ++i) r[i] = glm::length(r[i]) > 0 ? glm::normalize(r[i]) : r[i];
-    return r;
-}
-
 class Progress {
 public:
     Progress(std::uint32_t total, bool quiet) : total_(total), tty_(isatty(fileno(stderr))), quiet_(quiet) {}
@@ -119,6 +100,104 @@ private:
     bool tty_, quiet_;
 };
 
+// The options as a request: every refusal of bad input happens here or in renderScene before
+// the first frame, and before anything is printed.
+turntable::SceneRenderRequest renderRequest(const RenderArgs& a) {
+    if (!a.env.empty() && !a.sky.empty()) throw InputError("render", "give at most one of --env and --sky");
+    turntable::checkFrames(a.frames, "--frames");
+    if (!std::isfinite(a.exposure) || std::fabs(a.exposure) > 64)
+        throw InputError("--exposure", fmt::format("must be a finite EV in -64..64, got {}", a.exposure));
+    if (a.keyLightOn && a.keyLightOff) throw InputError("render", "give at most one of --key-light and --no-key-light");
+    turntable::SceneRenderRequest rq;
+    rq.scene = a.scene;
+    for (const auto& v : a.variants) {
+        auto [set, sel] = import::parseVariantSelection(v, "--variant");
+        rq.importOptions.variantSelections[set] = sel;
+    }
+    for (const auto& v : a.variantFallbacks) {
+        auto [set, names] = import::parseVariantFallback(v, "--variant-fallback");
+        rq.importOptions.variantFallbacks[set] = names;
+    }
+    rq.importOptions.sessionLayer = a.sessionLayer;
+    // run's defaults (turntable_config.h), but for the frame count, size and complexity.
+    turntable::TurntableConfig& c = rq.config;
+    c = turntable::turntableDefaults();
+    render::RenderSettings& s = c.render;
+    s.camera = a.s.camera;
+    parseSize(a.size, c.width, c.height);
+    c.frames = a.frames;
+    c.complexity = a.complexity;
+    c.level = subdivide::complexityLevel(a.complexity);
+    c.keyLight = a.keyLightOn ? "on" : a.keyLightOff ? "off" : "auto";
+    c.shadows = a.shadows;
+    c.frameFiles = {"frame.####.png", a.startFrame, a.exr};
+    s.msaa = a.msaa;
+    s.exposure = a.exposure;
+    s.spin = a.spin == "camera"        ? render::RenderSettings::Spin::Camera
+             : a.spin == "environment" ? render::RenderSettings::Spin::Environment
+                                       : render::RenderSettings::Spin::Object;
+    s.background = a.background == "color"         ? render::RenderSettings::Background::Color
+                   : a.background == "transparent" ? render::RenderSettings::Background::Transparent
+                                                   : render::RenderSettings::Background::Environment;
+    if (!a.backgroundColor.empty()) s.backgroundColor = parseColor(a.backgroundColor);
+    s.tonemap = a.tonemap == "aces"   ? render::RenderSettings::Tonemap::Aces
+                : a.tonemap == "none" ? render::RenderSettings::Tonemap::None
+                                      : render::RenderSettings::Tonemap::Neutral;
+    s.energyCompensation = a.shading != "seed";
+    if (!a.sky.empty()) {
+        try {
+            rq.environment.sky = bake::parseSkyParams(a.sky).canonical();
+        } catch (const std::invalid_argument& e) {
+            throw InputError("--sky", e.what());
+        }
+        rq.environment.kind = turntable::EnvironmentSpec::Kind::Sky;
+        rq.environment.origin = "--sky";
+        rq.environmentLabel = "SkyLight";
+    } else if (!a.env.empty()) {
+        rq.environment.kind = turntable::EnvironmentSpec::Kind::File;
+        rq.environment.file = fs::absolute(a.env).lexically_normal();
+        rq.environment.origin = "--env";
+        rq.environmentLabel = a.env;
+        std::error_code ec;
+        if (!fs::is_regular_file(rq.environment.file, ec)) throw InputError(a.env, "no such file");
+    }
+    rq.out = a.output;
+    rq.force = a.force;
+    rq.cache = a.cache;
+    rq.device = {a.gpu.device, a.gpu.validation};
+    return rq;
+}
+
+nlohmann::json renderJson(const RenderArgs& a, const turntable::SceneRenderRequest& rq, const turntable::SceneRender& r,
+                          double wall) {
+    nlohmann::json frames = nlohmann::json::array();
+    double gpuTotal = 0;
+    for (const auto& f : r.info.at("frames")) {
+        frames.push_back({{"frame", f.at("frame")}, {"file", f.at("file")}, {"gpu_ms", f.at("gpu_ms")},
+                          {"wall_ms", f.at("wall_ms")}});
+        gpuTotal += f.at("gpu_ms").get<double>();
+    }
+    const auto& camera = r.info.at("camera");
+    return {{"scene", a.scene},
+            {"output", a.output},
+            {"device", r.info.at("device")},
+            {"environment", r.environment},
+            {"camera", camera.value("from_scene", false) ? camera.at("name") : nlohmann::json(nullptr)},
+            {"width", rq.config.width},
+            {"height", rq.config.height},
+            {"msaa", r.info.at("msaa")},
+            {"shading", a.shading},
+            {"main_pass", r.info.at("main_pass")},
+            {"complexity", rq.config.level},
+            {"from_cache", r.fromCache},
+            {"frames", frames},
+            {"timings",
+             {{"bake_ms", r.bakeMs},
+              {"setup_ms", r.info.at("setup_ms")},
+              {"gpu_total_ms", gpuTotal},
+              {"total_wall_s", wall}}}};
+}
+
 }  // namespace
 
 Command registerRender(CLI::App& app) {
@@ -133,7 +212,7 @@ Command registerRender(CLI::App& app) {
     cmd->add_option("--frames", a->frames, "frames in the turntable (36)");
     cmd->add_option("--size", a->size, "image size WxH (1024x1024)");
     cmd->add_option("--camera", a->s.camera, "scene camera to render through (default: the only one, else framed)");
-    cmd->add_option("--spin", a->spin, "what turns: camera | object | environment")
+    cmd->add_option("--spin", a->spin, "what turns: camera | object (default) | environment")
         ->check(CLI::IsMember({"camera", "object", "environment"}));
     cmd->add_option("--background", a->background, "env | color | transparent")
         ->check(CLI::IsMember({"env", "color", "transparent"}));
@@ -148,176 +227,45 @@ Command registerRender(CLI::App& app) {
         ->check(CLI::IsMember({"low", "medium", "high", "veryhigh"}));
     cmd->add_option("--msaa", a->msaa, "samples per pixel: 1 | 4 | 8 (clamped to the device)")
         ->check(CLI::IsMember({1u, 4u, 8u}));
-    cmd->add_flag("--key-light,!--no-key-light", a->keyLight,
-                  "add a key directional light when the scene has no lights of its own (default on)");
-    cmd->add_flag("--shadows,!--no-shadows", a->shadows, "shadow map for the key directional light (default on)");
+    cmd->add_flag("--key-light", a->keyLightOn,
+                  "add the key light even to a scene with lights or an environment (default: only to a scene with no "
+                  "light of its own, no DomeLight, and no --env or --sky)");
+    cmd->add_flag("--no-key-light", a->keyLightOff, "never add the key light");
+    cmd->add_option("--start-frame", a->startFrame,
+                    "number of the first frame: frames are frame.####.png from it, usdrecord's frame format (1)")
+        ->check(CLI::Range(0u, 9999999u));
+    cmd->add_flag("--shadows,!--no-shadows", a->shadows,
+                  "shadow map for the key light or the brightest distant light (default on)");
     cmd->add_flag("--exr", a->exr, "also write linear EXR frames");
     cmd->add_flag("--json", a->json, "print a JSON summary with per-frame GPU times");
-    cmd->add_option("--cache", a->cache, "cache directory for the BRDF LUT (default $XDG_CACHE_HOME/heliograph)");
+    cmd->add_option("--cache", a->cache, "artifact cache directory (default $XDG_CACHE_HOME/heliograph)");
     cmd->add_option("--variant", a->variants, "USD variant selection SET=NAME (repeatable)");
     cmd->add_option("--variant-fallback", a->variantFallbacks,
                     "USD variant fallback SET=NAME[,NAME...] for sets with no selection (repeatable; default none)");
     cmd->add_option("--session-layer", a->sessionLayer, "USD layer composed over the scene's layers (a session layer)");
+    cmd->add_flag("--force", a->force, "replace the output directory even if it holds files Heliograph did not write");
     addGpuOptions(*cmd, a->gpu);
 
     return [a]() {
         auto wallStart = std::chrono::steady_clock::now();
-        if (!a->env.empty() && !a->sky.empty()) throw InputError("render", "give at most one of --env and --sky");
-        if (a->frames == 0 || a->frames > 100000) throw InputError("--frames", "must be in 1..100000");
-        if (!std::isfinite(a->exposure) || std::fabs(a->exposure) > 64)
-            throw InputError("--exposure", fmt::format("must be a finite EV in -64..64, got {}", a->exposure));
-        render::RenderSettings s = a->s;
-        parseSize(a->size, s.width, s.height);
-        s.frames = a->frames;
-        s.msaa = a->msaa;
-        s.exposure = a->exposure;
-        s.keyLight = a->keyLight;
-        s.shadows = a->shadows;
-        s.complexity = subdivide::complexityLevel(a->complexity);
-        s.spin = a->spin == "camera"        ? render::RenderSettings::Spin::Camera
-                 : a->spin == "environment" ? render::RenderSettings::Spin::Environment
-                                            : render::RenderSettings::Spin::Object;
-        s.background = a->background == "color"         ? render::RenderSettings::Background::Color
-                       : a->background == "transparent" ? render::RenderSettings::Background::Transparent
-                                                        : render::RenderSettings::Background::Environment;
-        if (!a->backgroundColor.empty()) s.backgroundColor = parseColor(a->backgroundColor);
-        s.tonemap = a->tonemap == "aces"   ? render::RenderSettings::Tonemap::Aces
-                    : a->tonemap == "none" ? render::RenderSettings::Tonemap::None
-                                           : render::RenderSettings::Tonemap::Neutral;
-        s.energyCompensation = a->shading != "seed";
-        std::optional<bake::SkyParams> sky;
-        if (!a->sky.empty()) {
-            try {
-                sky = bake::parseSkyParams(a->sky);
-            } catch (const std::invalid_argument& e) {
-                throw InputError("--sky", e.what());
-            }
-        }
-
-        // Everything that can fail on bad input happens before the first GPU call or file, and
-        // before any warning is printed: a refusal is the only line on stderr.
-        import::ImportOptions importOptions;
-        for (const auto& v : a->variants) {
-            auto [set, sel] = import::parseVariantSelection(v, "--variant");
-            importOptions.variantSelections[set] = sel;
-        }
-        for (const auto& v : a->variantFallbacks) {
-            auto [set, names] = import::parseVariantFallback(v, "--variant-fallback");
-            importOptions.variantFallbacks[set] = names;
-        }
-        importOptions.sessionLayer = a->sessionLayer;
-        scene::Scene scene = import::importScene(a->scene, importOptions);
-        // A --camera that names no camera (the renderer would say so only after the bake).
-        const render::BaseCamera camera = render::chooseCamera(scene, s, render::sceneSphere(scene));
-        std::optional<image::LatLongImage> latlong;
-        std::string envSource = "none (constant ambient)";
-        const scene::Light* dome = domeLight(scene);
-        float envIntensity = 1.0f;
-        if (!a->env.empty()) {
-            latlong = image::loadLatLong(a->env);
-            envSource = a->env;
-        } else if (!sky && dome && !dome->textureFile.empty()) {
-            latlong = image::loadLatLong(dome->textureFile);
-            envSource = "DomeLight " + dome->name + " (" + dome->textureFile + ")";
-            envIntensity = dome->intensity * std::exp2(dome->exposure);
-            s.environmentTint = dome->color;
-            s.environmentRotation = rotationOf(dome->worldTransform);
-        } else if (sky) {
-            envSource = "SkyLight";
-        }
-        // An environment given on the command line is +Y up; a Z-up stage turns it to +Z.
-        if ((!a->env.empty() || sky) && scene.upAxis == scene::UpAxis::Z)
-            s.environmentRotation = glm::mat3(1, 0, 0, 0, 0, 1, 0, -1, 0);
-        for (const auto& w : scene.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
-        if (s.spin == render::RenderSettings::Spin::Environment && !latlong && !sky)
-            std::fprintf(stderr,
-                         "warning: --spin environment: there is no environment to turn (no --env, --sky or "
-                         "DomeLight texture); every frame is the same\n");
-
-        auto device = gpu::Device::create({a->gpu.device, a->gpu.validation});
-        auto pool = std::make_shared<gpu::TexturePool>(device);
-        EnvironmentPtr env;
-        double bakeMs = 0;
-        if (latlong || sky) {
-            auto t0 = std::chrono::steady_clock::now();
-            bake::Baker baker(device, pool);
-            bake::BakeSettings bs;
-            fs::path cacheDir = a->cache.empty() ? bake::defaultCacheDir() : fs::path(a->cache);
-            bake::LutLookup lut = bake::loadOrBakeLut(baker, bs, cacheDir);
-            bake::BakeResult r = latlong ? baker.bakeLatLong(latlong->image.pixels.data(), latlong->image.width,
-                                                             latlong->image.height, bs, lut.lut, latlong->path)
-                                         : baker.bakeSky(*sky, bs, lut.lut);
-            env = envIntensity != 1.0f ? withIntensity(r.environment, envIntensity) : r.environment;
-            bakeMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-        }
-
-        render::TurntableRenderer renderer(device, pool);
-        auto t0 = std::chrono::steady_clock::now();
-        renderer.setScene(scene, s);
-        const double setupMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-        for (const auto& w : renderer.warnings()) std::fprintf(stderr, "warning: %s\n", w.c_str());
-        if (renderer.effectiveMsaa(s.msaa) != s.msaa)
-            std::fprintf(stderr, "warning: --msaa %u is not supported by %s; using %u\n", s.msaa,
-                         device->info().name.c_str(), renderer.effectiveMsaa(s.msaa));
-
-        StagedDirectory out(a->output);
-        const std::uint32_t columns = static_cast<std::uint32_t>(std::ceil(std::sqrt(double(s.frames))));
-        const std::uint32_t thumbWidth = std::min(256u, s.width);
-        std::vector<render::RenderedFrame> thumbs(s.frames);
-        nlohmann::json frames = nlohmann::json::array();
-        Progress progress(s.frames, a->json);
-        double gpuTotal = 0;
-        // Frame i's files are encoded while frame i + 1 renders (at most two frames held).
-        BackgroundTasks writes(2);
-        for (std::uint32_t i = 0; i < s.frames; ++i) {
-            auto f = std::make_shared<render::RenderedFrame>(renderer.renderFrame(i, s, env, /*keepLinear=*/a->exr));
-            const std::string stem = fmt::format("frame_{:04d}", i + 1);
-            writes.submit([&, f, i, stem] {
-                image::writePng(out.path() / (stem + ".png"), f->srgba8, int(f->width), int(f->height), 4);
-                if (a->exr) {
-                    image::FloatImage img{int(f->width), int(f->height), 4, std::move(f->linearRgba)};
-                    image::writeExr(out.path() / (stem + ".exr"), img);
-                }
-                // Keep a thumbnail only: 36 full frames would hold hundreds of MB.
-                render::RenderedFrame& thumb = thumbs[i];
-                thumb.index = f->index;
-                thumb.srgba8 = render::contactSheet({*f}, 1, thumbWidth);
-                thumb.width = thumbWidth;
-                thumb.height = render::contactSheetHeight({*f}, 1, thumbWidth);
-            });
-            gpuTotal += f->gpuMs;
-            frames.push_back({{"frame", i + 1}, {"file", stem + ".png"}, {"gpu_ms", f->gpuMs}, {"wall_ms", f->wallMs}});
-            progress.frame(i + 1, f->gpuMs);
-        }
-        writes.wait();
-        image::writePng(out.path() / "contact_sheet.png", render::contactSheet(thumbs, columns, thumbWidth),
-                        int(columns * thumbWidth), int(render::contactSheetHeight(thumbs, columns, thumbWidth)), 4);
-        out.commit();
+        turntable::SceneRenderRequest rq = renderRequest(*a);
+        Progress progress(rq.config.frames, a->json);
+        rq.frameDone = [&](const engine::StepReport& r) { progress.frame(r.done, r.milliseconds); };
+        rq.warn = [](const std::string& w) { std::fprintf(stderr, "heliograph: warning: %s\n", w.c_str()); };
+        turntable::SceneRender r = turntable::renderScene(rq);
+        const std::uint32_t msaa = r.info.at("msaa").get<std::uint32_t>();
+        const std::string device = r.info.at("device").get<std::string>();
+        if (msaa != a->msaa)
+            std::fprintf(stderr, "heliograph: warning: --msaa %u is not supported by %s; using %u\n", a->msaa,
+                         device.c_str(), msaa);
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
-        if (a->json) {
-            nlohmann::json j = {
-                {"scene", a->scene},
-                {"output", a->output},
-                {"device", device->info().name},
-                {"environment", envSource},
-                {"camera", camera.fromScene ? nlohmann::json(camera.name) : nlohmann::json(nullptr)},
-                {"width", s.width},
-                {"height", s.height},
-                {"msaa", renderer.effectiveMsaa(s.msaa)},
-                {"shading", a->shading},
-                {"main_pass", render::describe(renderer.mainPass(s))},
-                {"complexity", s.complexity},
-                {"frames", frames},
-                {"timings",
-                 {{"bake_ms", bakeMs}, {"setup_ms", setupMs}, {"gpu_total_ms", gpuTotal}, {"total_wall_s", wall}}}};
-            std::cout << j.dump(2) << "\n";
-        } else {
+        if (a->json) std::cout << renderJson(*a, rq, r, wall).dump(2) << "\n";
+        else
             std::cout << fmt::format(
-                "rendered {} frames of {} ({}x{}, {}x MSAA, environment: {}) -> {} on {} in {:.2f} s\n", s.frames,
-                a->scene, s.width, s.height, renderer.effectiveMsaa(s.msaa), envSource, a->output, device->info().name,
-                wall);
-        }
-        return gpuExitStatus(*device);
+                "rendered {} frames of {} ({}x{}, {}x MSAA, environment: {}) -> {} on {} in {:.2f} s{}\n",
+                rq.config.frames, a->scene, rq.config.width, rq.config.height, msaa, r.environment, a->output, device,
+                wall, r.fromCache ? " (from the cache)" : "");
+        return r.device ? gpuExitStatus(*r.device) : 0;
     };
 }
 

@@ -14,7 +14,8 @@ struct TurntableArgs {
     std::string out = "renders";
     std::string env, cache, complexity, size;
     int jobs = 1;
-    std::uint32_t frames = 0, cubeSize = 0;
+    std::optional<std::uint32_t> frames, cubeSize, startFrame;
+    bool prune = false;
     bool json = false;
     GpuOptions gpu;
 };
@@ -28,9 +29,14 @@ void addTurntableOptions(CLI::App& cmd, TurntableArgs& a) {
     cmd.add_option("-j,--jobs", a.jobs, "scenes in flight at once (CPU stages run in parallel; GPU work serialises)")
         ->check(CLI::Range(1, 256));
     cmd.add_option("--frames", a.frames, "turntable frames (default from heliograph.json, else 24)");
+    cmd.add_option("--start-frame", a.startFrame,
+                   "number of the first frame: frames/frame.####.png from it, usdrecord's frame format (1)")
+        ->check(CLI::Range(0u, 9999999u));
     cmd.add_option("--size", a.size, "frame size WIDTHxHEIGHT (default from heliograph.json, else 512x512)");
     cmd.add_option("--complexity", a.complexity, "subdivision: low | medium | high | veryhigh (usdrecord's levels)");
-    cmd.add_option("--cube-size", a.cubeSize, "environment cube face size (power of two; default 64)");
+    cmd.add_option("--cube-size", a.cubeSize, "environment cube face size (power of two; default: the source height / 2)");
+    cmd.add_flag("--prune", a.prune,
+                 "remove the outputs in OUT of scenes that are no longer in DIR (default: keep and list them)");
     cmd.add_flag("--json", a.json, "print the report (report.json) to stdout");
     addGpuOptions(cmd, a.gpu);
 }
@@ -42,10 +48,12 @@ turntable::TurntableOptions turntableOptions(const TurntableArgs& a, bool plan, 
     o.env = a.env;
     o.cache = a.cache;
     o.jobs = a.jobs;
-    if (a.frames) o.frames = a.frames;
+    o.frames = a.frames;
+    o.prune = a.prune;
+    o.startFrame = a.startFrame;
     if (!a.size.empty()) o.size = a.size;
     if (!a.complexity.empty()) o.complexity = a.complexity;
-    if (a.cubeSize) o.cubeSize = a.cubeSize;
+    o.cubeSize = a.cubeSize;
     o.plan = plan;
     o.device = {a.gpu.device, a.gpu.validation};
     o.progress = progress;

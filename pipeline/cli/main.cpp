@@ -1,6 +1,7 @@
 // heliograph: the command-line front end. Subcommands live in cmd_*.cpp; this file maps
 // failures to exit statuses: 2 for bad input (one line naming the file), 1 for anything else.
 #include <cstdio>
+#include <filesystem>
 #include <map>
 
 #include "pipeline/cli/commands.h"
@@ -32,6 +33,19 @@ int main(int argc, char** argv) {
     add(&heliograph::cli::registerRun);
     add(&heliograph::cli::registerPlan);
     add(&heliograph::cli::registerCache);
+    // A first word that names no command: say so, and list them (CLI11 would only say that a
+    // subcommand is required).
+    bool known = false;
+    std::string names;
+    for (auto* sub : app.get_subcommands({})) {
+        names += (names.empty() ? "" : ", ") + sub->get_name();
+        known = known || (argc > 1 && sub->check_name(argv[1]));
+    }
+    if (argc > 1 && argv[1][0] != '-' && !known) {
+        std::fprintf(stderr, "heliograph: error: unknown command '%s' (commands: %s; see --help)\n", argv[1],
+                     names.c_str());
+        return 2;
+    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -45,6 +59,17 @@ int main(int argc, char** argv) {
     } catch (const heliograph::InputError& e) {
         std::fprintf(stderr, "heliograph: error: %s\n", e.what());
         return 2;
+    } catch (const std::filesystem::filesystem_error& e) {
+        // A path the user gave that cannot be written (no permission, a file where a directory
+        // must go, a read-only file system) is their mistake: one line, exit 2.
+        const auto c = e.code();
+        if (c == std::errc::permission_denied || c == std::errc::not_a_directory ||
+            c == std::errc::read_only_file_system || c == std::errc::is_a_directory) {
+            std::fprintf(stderr, "heliograph: error: %s: %s\n", e.path1().c_str(), c.message().c_str());
+            return 2;
+        }
+        std::fprintf(stderr, "heliograph: internal error: %s\n", e.what());
+        return 1;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "heliograph: internal error: %s\n", e.what());
         return 1;

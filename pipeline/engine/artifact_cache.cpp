@@ -10,6 +10,7 @@
 #include <cerrno>
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <random>
@@ -330,6 +331,12 @@ std::uint64_t parseByteSize(const std::string& text) {
     else throw std::invalid_argument("unknown size unit in '" + text + "' (use K, M, G or T)");
     if (!(v >= 0)) throw std::invalid_argument("size must be non-negative: '" + text + "'");
     return std::uint64_t(v * mul);
+}
+
+fs::path defaultCacheDir() {
+    if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return fs::path(x) / "heliograph";
+    if (const char* h = std::getenv("HOME"); h && *h) return fs::path(h) / ".cache" / "heliograph";
+    return fs::temp_directory_path() / "heliograph-cache";
 }
 
 }  // namespace heliograph::engine

@@ -128,6 +128,10 @@ private:
     std::filesystem::path root_;
 };
 
+// Where the cache lives unless --cache says: $XDG_CACHE_HOME/heliograph, else
+// ~/.cache/heliograph, else a directory under the system's temporary directory.
+std::filesystem::path defaultCacheDir();
+
 // "2G", "512M", "100k", "12345" -> bytes; throws std::invalid_argument.
 std::uint64_t parseByteSize(const std::string& text);
 

@@ -136,6 +136,9 @@ Value Executor::tryLoad(NodeId id, bool& corrupt) {
     const Node& n = graph_.node(id);
     auto stage = n.stage;
     const std::string key = n.key;
+    // The device first, outside the catch below: failing to create it (a --device that matches
+    // nothing) says nothing about the entry, which must not be taken for damaged and discarded.
+    if (stage->usesGpu()) (void)gpu_.device();
     try {
         auto reader = cache_.open(key);
         if (!reader) return {};
@@ -215,13 +218,16 @@ Value Executor::produce(NodeId id) {
                          std::lock_guard l(warnMutex);
                          warnings.push_back(w);
                      }, key};
+    if (options_.onStep) ctx.step = [&, id](const StepReport& r) { options_.onStep(id, r); };
     Value v;
     {
         std::unique_lock<std::mutex> lane;
         if (stage->usesGpu()) lane = std::unique_lock(gpu_.lane());
+        // The entry exists while the stage runs, so it can write its files as it goes.
+        std::unique_ptr<ArtifactWriter> writer = keep && !options_.readOnly ? cache_.create(key) : nullptr;
+        ctx.output = writer.get();
         v = stage->run(Inputs(std::move(in)), ctx);
-        if (keep && !options_.readOnly) {
-            auto writer = cache_.create(key);
+        if (writer) {
             stage->save(v, *writer, ctx);
             json summary = stage->summarize(v);
             if (!summary.is_null()) writer->write("summary.json", summary.dump(1) + "\n");

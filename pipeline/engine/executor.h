@@ -44,6 +44,8 @@ struct ExecutorOptions {
     int jobs = 1;
     bool readOnly = false;  // plan: run what must run to decide (imports) but write nothing
     Progress* progress = nullptr;
+    // A running node's own steps (StageContext::step), e.g. `render`'s frame lines.
+    std::function<void(NodeId, const StepReport&)> onStep;
 };
 
 class Executor {

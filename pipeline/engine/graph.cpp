@@ -51,7 +51,7 @@ NodeId Graph::add(std::shared_ptr<const Stage> stage, std::vector<std::optional<
             throw std::logic_error(stage->name() + ": pin " + pins[i].name + " expects " + pins[i].type->name() +
                                    ", " + from.stage->name() + " produces " + from.stage->outputType().name());
         }
-        inputKeys.push_back(from.key);
+        inputKeys.push_back(from.outputKey);
     }
     std::string text;
     std::string key = stageKey(*stage, inputKeys, &text);
@@ -62,9 +62,17 @@ NodeId Graph::add(std::shared_ptr<const Stage> stage, std::vector<std::optional<
     NodeId id = nodes_.size();
     for (const auto& in : inputs)
         if (in) nodes_[*in].consumers.push_back(id);
-    nodes_.push_back(Node{std::move(stage), std::move(inputs), key, std::move(text), labels, {}});
+    nodes_.push_back(Node{std::move(stage), std::move(inputs), key, std::move(text), key, labels, {}});
     byKey_[key] = id;
     return id;
+}
+
+void Graph::setOutputKey(NodeId id, const std::string& digest) {
+    Node& n = nodes_.at(id);
+    if (n.outputKey == "output:" + digest) return;  // one node shared by two scenes of the same bytes
+    if (!n.consumers.empty())
+        throw std::logic_error(n.stage->name() + ": its output key is set after consumers were keyed by it");
+    n.outputKey = "output:" + digest;
 }
 
 std::optional<NodeId> Graph::find(const std::string& key) const {

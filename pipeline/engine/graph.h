@@ -28,6 +28,9 @@ struct Node {
     std::vector<std::optional<NodeId>> inputs;  // one per input pin; nullopt = unwired optional
     std::string key;
     std::string keyText;  // what the key hashes, for plan --json
+    // What consumers' keys read for this node: its key, or (setOutputKey) a digest of what it
+    // produced, so that an input change that leaves the output as it was changes nothing below.
+    std::string outputKey;
     NodeLabels labels;
     std::vector<NodeId> consumers;
 };
@@ -38,6 +41,10 @@ public:
     // a required pin left unwired).
     NodeId add(std::shared_ptr<const Stage> stage, std::vector<std::optional<NodeId>> inputs,
                const NodeLabels& labels = {});
+
+    // Keys this node's consumers by `digest` (the content of its output, known after it ran,
+    // e.g. from its summary) instead of its key. Throws std::logic_error once it has consumers.
+    void setOutputKey(NodeId id, const std::string& digest);
 
     std::size_t size() const { return nodes_.size(); }
     const Node& node(NodeId id) const { return nodes_.at(id); }

@@ -18,6 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <typeinfo>
@@ -57,6 +58,12 @@ private:
     std::vector<Value> values_;
 };
 
+// A long stage's own progress (frame 3 of 36), for whoever shows progress.
+struct StepReport {
+    std::uint32_t done = 0, total = 0;
+    double milliseconds = 0.0;  // what the step cost (e.g. a frame's GPU time)
+};
+
 // What a running stage may use besides its inputs: the GPU (created on first use) and the cache
 // (for stages that read other entries through artifact pins, already resolved by the engine).
 struct StageContext {
@@ -64,7 +71,12 @@ struct StageContext {
     const ArtifactCache* cache = nullptr;
     // Non-fatal findings a stage wants in the report (a repaired pixel count, a missing texture).
     std::function<void(const std::string&)> warn = [](const std::string&) {};
-    std::string key;  // this node's key (a sink records it beside its output, see upToDate)
+    std::string key{};  // this node's key (a sink records it beside its output, see upToDate)
+    // The entry being built for a persistent stage's output, so it can write its files while it
+    // runs (a turntable's frames, one at a time) instead of holding them for save(); null when
+    // nothing is kept (plan).
+    ArtifactWriter* output = nullptr;
+    std::function<void(const StepReport&)> step = [](const StepReport&) {};
 };
 
 class Stage {
@@ -80,7 +92,8 @@ public:
     virtual Value run(const Inputs& inputs, StageContext& ctx) const = 0;
     virtual bool usesGpu() const { return false; }  // run/load hold the GPU lane
 
-    // Kept outputs: written to the cache after run, read back (verified) instead of running.
+    // Kept outputs: written to the cache after run (save may add to what run already wrote into
+    // StageContext::output), read back (verified) instead of running.
     virtual bool persistent() const { return false; }
     virtual void save(const Value&, ArtifactWriter&, StageContext&) const {}
     virtual Value load(const ArtifactReader&, StageContext&) const { return {}; }

@@ -1,5 +1,7 @@
 #include "pipeline/gpu/device.h"
 
+#include "pipeline/core/error.h"
+
 #include "pipeline/gpu/vk_check.h"
 
 #include <algorithm>
@@ -161,10 +163,17 @@ std::shared_ptr<Device> Device::create(const DeviceOptions& options) {
 
     std::vector<VkPhysicalDevice> handles;
     auto infos = describe(d->instance_, &handles);
-    std::string selector = options.selector;
+    std::string selector = options.selector, origin = "--device";
     if (selector.empty())
-        if (const char* env = std::getenv("HELIOGRAPH_DEVICE")) selector = env;
-    std::uint32_t chosen = choosePhysicalDevice(infos, selector);
+        if (const char* env = std::getenv("HELIOGRAPH_DEVICE")) selector = env, origin = "HELIOGRAPH_DEVICE";
+    std::uint32_t chosen = 0;
+    try {
+        chosen = choosePhysicalDevice(infos, selector);
+    } catch (const std::invalid_argument& e) {
+        // A selector that matches nothing is the user's mistake (exit 2), not a failure.
+        if (selector.empty()) throw;
+        throw InputError(origin, e.what());
+    }
     d->physical_ = handles[chosen];
     d->info_ = infos[chosen];
     vkGetPhysicalDeviceProperties(d->physical_, &d->properties_);

@@ -2,11 +2,13 @@
 
 #include "pipeline/core/error.h"
 #include "pipeline/turntable/asset_scan.h"
+#include "stages/publish/output_dir.h"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <set>
 #include <sstream>
@@ -62,7 +64,72 @@ std::vector<std::string> assetPathsCached(const fs::path& file, engine::FileInde
     return paths;
 }
 
+using RefsOf = std::function<const std::vector<fs::path>&(const fs::path&)>;
+
+// Depth first over the layers each file names; images are not layers (they are keyed where
+// they are read).
+LayerClosure layerClosure(const fs::path& scene, const RefsOf& refsOf) {
+    LayerClosure out;
+    std::error_code ec;
+    std::set<fs::path> seen;
+    std::vector<fs::path> stack{scene};
+    while (!stack.empty()) {
+        fs::path f = stack.back();
+        stack.pop_back();
+        if (!seen.insert(f).second) continue;
+        if (!fs::is_regular_file(f, ec)) {
+            out.missing.push_back(f.lexically_relative(scene.parent_path()).string());
+            continue;
+        }
+        out.layers.emplace_back(f.lexically_relative(scene.parent_path()).string(), f);
+        for (const auto& r : refsOf(f))
+            if (isLayerExtension(r)) stack.push_back(r);
+    }
+    std::sort(out.layers.begin(), out.layers.end());
+    return out;
+}
+
+// Each scene's OUT/<stem>/: its file's stem; where two scenes share one, the path from DIR
+// (directories joined by '_'); where even that is shared (a.gltf beside a.usda), the path with
+// its extension ("a_gltf", "a_usda"). Stable: it depends on the names alone.
+std::map<fs::path, std::string> uniqueStems(const std::vector<fs::path>& candidates,
+                                            const std::map<fs::path, fs::path>& referencedBy, const fs::path& dir) {
+    auto joined = [&](const fs::path& c, bool withExtension) {
+        fs::path rel = c.lexically_relative(dir);
+        std::string s = withExtension ? rel.string() : rel.replace_extension().string();
+        std::replace(s.begin(), s.end(), '/', '_');
+        if (withExtension) std::replace(s.begin(), s.end(), '.', '_');
+        return s;
+    };
+    std::map<std::string, int> byStem, byPath;
+    for (const auto& c : candidates)
+        if (!referencedBy.count(c)) ++byStem[c.stem().string()], ++byPath[joined(c, false)];
+    std::map<fs::path, std::string> out;
+    for (const auto& c : candidates) {
+        if (referencedBy.count(c)) continue;
+        std::string stem = c.stem().string();
+        if (byStem[stem] > 1) stem = byPath[joined(c, false)] > 1 ? joined(c, true) : joined(c, false);
+        out[c] = stem;
+    }
+    return out;
+}
+
 }  // namespace
+
+LayerClosure layerClosure(const fs::path& sceneIn, engine::FileIndex& index) {
+    const fs::path scene = fs::absolute(sceneIn).lexically_normal();
+    std::map<fs::path, std::vector<fs::path>> refs;
+    RefsOf refsOf = [&](const fs::path& f) -> const std::vector<fs::path>& {
+        auto it = refs.find(f);
+        if (it != refs.end()) return it->second;
+        std::vector<fs::path> r;
+        std::error_code ec;
+        if (fs::is_regular_file(f, ec))
+            for (const auto& a : assetPathsCached(f, index)) r.push_back(resolveAsset(f, a));
+        return refs.emplace(f, std::move(r)).first->second;
+    };
+    return layerClosure(scene, refsOf);
+}
 
 bool isSceneExtension(const fs::path& p) {
     std::string e = lower(p.extension().string());
@@ -97,12 +164,20 @@ Discovery discoverScenes(const fs::path& dirIn, engine::FileIndex& index, const 
     const fs::path skip = skipIn.empty() ? fs::path() : fs::absolute(skipIn).lexically_normal();
 
     std::vector<fs::path> candidates;
+    std::vector<NotAScene> outputs;
     for (auto it = fs::recursive_directory_iterator(dir, fs::directory_options::skip_permission_denied, ec);
          it != fs::recursive_directory_iterator(); it.increment(ec)) {
         const fs::path p = it->path().lexically_normal();
         std::string name = p.filename().string();
         if (it->is_directory(ec)) {
-            if (name.starts_with(".") || (!skip.empty() && p == skip)) it.disable_recursion_pending();
+            if (name.starts_with(".") || (!skip.empty() && p == skip)) {
+                it.disable_recursion_pending();
+            } else if (auto m = publish::outputManifest(p)) {
+                // Heliograph's own outputs, wherever they are, are never scenes.
+                it.disable_recursion_pending();
+                outputs.push_back({p, "a Heliograph " + m->kind + " output (" + m->file.filename().string() +
+                                          "): not scanned for scenes"});
+            }
             continue;
         }
         if (isSceneExtension(p) && !name.starts_with(".")) candidates.push_back(p);
@@ -112,7 +187,7 @@ Discovery discoverScenes(const fs::path& dirIn, engine::FileIndex& index, const 
     // Who references whom, among the candidates (and beyond, for closures).
     std::map<fs::path, std::vector<fs::path>> refs;
     std::map<fs::path, fs::path> referencedBy;
-    std::function<const std::vector<fs::path>&(const fs::path&)> refsOf = [&](const fs::path& f) -> const std::vector<fs::path>& {
+    RefsOf refsOf = [&](const fs::path& f) -> const std::vector<fs::path>& {
         auto it = refs.find(f);
         if (it != refs.end()) return it->second;
         std::vector<fs::path> r;
@@ -125,9 +200,8 @@ Discovery discoverScenes(const fs::path& dirIn, engine::FileIndex& index, const 
             if (r != c && isSceneExtension(r) && !referencedBy.count(r)) referencedBy[r] = c;
 
     Discovery out;
-    std::map<std::string, int> stems;
-    for (const auto& c : candidates)
-        if (!referencedBy.count(c)) ++stems[c.stem().string()];
+    out.others = std::move(outputs);
+    const std::map<fs::path, std::string> stems = uniqueStems(candidates, referencedBy, dir);
     for (const auto& c : candidates) {
         if (auto it = referencedBy.find(c); it != referencedBy.end()) {
             out.others.push_back({c, "referenced by " + it->second.lexically_relative(dir).string() +
@@ -136,29 +210,10 @@ Discovery discoverScenes(const fs::path& dirIn, engine::FileIndex& index, const 
         }
         DiscoveredScene s;
         s.path = c;
-        s.stem = c.stem().string();
-        if (stems[s.stem] > 1) {
-            // Two scenes share a stem: qualify it by the directory so OUT/<stem>/ stays unique.
-            std::string rel = c.lexically_relative(dir).replace_extension().string();
-            std::replace(rel.begin(), rel.end(), '/', '_');
-            s.stem = rel;
-        }
-        // The layer closure, depth first.
-        std::set<fs::path> seen;
-        std::vector<fs::path> stack{c};
-        while (!stack.empty()) {
-            fs::path f = stack.back();
-            stack.pop_back();
-            if (!seen.insert(f).second) continue;
-            if (!fs::is_regular_file(f, ec)) {
-                s.missing.push_back(f.lexically_relative(c.parent_path()).string());
-                continue;
-            }
-            s.layers.emplace_back(f.lexically_relative(c.parent_path()).string(), f);
-            for (const auto& r : refsOf(f))
-                if (isLayerExtension(r)) stack.push_back(r);
-        }
-        std::sort(s.layers.begin(), s.layers.end());
+        s.stem = stems.at(c);
+        LayerClosure closure = layerClosure(c, refsOf);
+        s.layers = std::move(closure.layers);
+        s.missing = std::move(closure.missing);
         out.scenes.push_back(std::move(s));
     }
     return out;

@@ -40,6 +40,15 @@ bool isSceneExtension(const std::filesystem::path& p);
 Discovery discoverScenes(const std::filesystem::path& dir, engine::FileIndex& index,
                          const std::filesystem::path& skip = {});
 
+// One scene file's layer closure (the scene itself first among them), by the same light scan:
+// (path relative to the scene's directory, absolute path) of every layer it composes,
+// transitively, and the referenced layers that do not exist.
+struct LayerClosure {
+    std::vector<std::pair<std::string, std::filesystem::path>> layers;
+    std::vector<std::string> missing;
+};
+LayerClosure layerClosure(const std::filesystem::path& scene, engine::FileIndex& index);
+
 // The asset paths a layer, package or glTF file names, as written (the light scan).
 std::vector<std::string> scanAssetPaths(const std::filesystem::path& file);
 

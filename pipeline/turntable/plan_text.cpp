@@ -16,13 +16,25 @@ std::string who(const json& st) {
 }
 }  // namespace
 
+// Outputs in OUT whose scene is gone: kept (and said), or removed by --prune.
+std::string staleText(const json& r) {
+    if (!r.contains("stale") || r["stale"].empty()) return "";
+    std::string out = "stale outputs in " + r.value("out", "") + ":\n";
+    for (const auto& s : r["stale"])
+        out += fmt::format("  {:<7} {:<20} {}\n", s.value("status", ""), s.value("stem", ""), s.value("reason", ""));
+    return out;
+}
+
 std::string formatPlan(const json& r) {
     std::string out;
     out += fmt::format("scenes in {} ({}):\n", r.value("dir", ""), r["scenes"].size());
     for (const auto& s : r["scenes"]) {
-        out += fmt::format("  {:<20} {}  environment: {}", s.value("stem", ""), s.value("file", ""),
-                           s.value("environment", "-"));
-        if (s.contains("environment_origin")) out += " (" + s["environment_origin"].get<std::string>() + ")";
+        out += fmt::format("  {:<20} {}", s.value("stem", ""), s.value("file", ""));
+        if (s.contains("environment")) {
+            out += "  environment: " + s["environment"].get<std::string>();
+            const std::string origin = s.value("environment_origin", "");
+            if (!origin.empty()) out += " (" + origin + ")";
+        }
         if (s.contains("error")) out += "\n      error: " + s["error"].get<std::string>();
         out += "\n";
     }
@@ -41,6 +53,7 @@ std::string formatPlan(const json& r) {
     for (const auto& st : r["stages"])
         if (st.value("status", "") == "left-out")
             out += fmt::format("  {:<16} {:<28} {}\n", st.value("stage", ""), who(st), st.value("reason", ""));
+    out += staleText(r);
     return out;
 }
 
@@ -53,6 +66,7 @@ std::string formatSummary(const json& r) {
         else
             out += fmt::format("  ok     {:<20} -> {}\n", sc.value("stem", ""), sc.value("output", ""));
     }
+    out += staleText(r);
     out += fmt::format("{} scenes ({} ok, {} failed); stages: {} ran, {} cached, {} left out, {} failed; {:.2f} s{}\n",
                        s.value("scenes", 0), s.value("scenes_ok", 0), s.value("scenes_failed", 0), s.value("ran", 0),
                        s.value("cached", 0), s.value("left_out", 0), s.value("failed", 0), r.value("wall_seconds", 0.0),

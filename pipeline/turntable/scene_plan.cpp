@@ -31,6 +31,8 @@ ScenePlan planScene(const import::SceneFacts& facts, const EnvironmentSpec& env,
     if (!p.irradiance)
         leave(Work::IrradiancePass, "every material is fully metallic (in every scene lit by " + envName +
                                         "): the irradiance cube is reduced to 1x1 and never read");
+    // Refinement runs inside RenderScene (at TurntableConfig::level), so its shadow casters can
+    // come from coarser levels of the same cage; only its absence is a decision to report.
     p.subdivide = !facts.subdivide.empty();
     if (!p.subdivide)
         leave(Work::Subdivide, "no mesh subdivides (every mesh has scheme none): OpenSubdiv is not run");
@@ -39,8 +41,11 @@ ScenePlan planScene(const import::SceneFacts& facts, const EnvironmentSpec& env,
     p.decodeTextures = facts.needs.textures;
     if (!p.decodeTextures) leave(Work::DecodeTextures, "no material references a texture: nothing is decoded");
 
+    // Like usdrecord's camera light: only a scene with no light of its own (no UsdLux light, a
+    // DomeLight included; no glTF punctual light) and no environment from the command line or
+    // heliograph.json gets the key light.
     const bool sceneLights = facts.needs.directLights;
-    p.keyLight = c.keyLight == "on" || (c.keyLight == "auto" && !p.bake && !sceneLights);
+    p.keyLight = c.keyLight == "on" || (c.keyLight == "auto" && !p.bake && !sceneLights && !facts.dome);
     p.shadowPass = c.shadows && (facts.needs.shadowPass || p.keyLight);
     if (!p.shadowPass)
         leave(Work::ShadowPass, !c.shadows  ? "shadows are off"
@@ -50,9 +55,18 @@ ScenePlan planScene(const import::SceneFacts& facts, const EnvironmentSpec& env,
     return p;
 }
 
+namespace {
+// An environment named on the command line or in heliograph.json is +Y up (the lat-long
+// convention); on a Z-up stage it turns so that its up is the stage's.
+EnvironmentSpec upright(EnvironmentSpec e, scene::UpAxis up) {
+    if (up == scene::UpAxis::Z) e.rotation = {1, 0, 0, 0, 0, -1, 0, 1, 0};
+    return e;
+}
+}  // namespace
+
 EnvironmentSpec resolveEnvironment(const EnvironmentSpec& commandLine, const EnvironmentSpec& directoryDefault,
                                    const import::SceneFacts& facts, const fs::path& scenePath) {
-    if (commandLine.kind != EnvironmentSpec::Kind::None) return commandLine;
+    if (commandLine.kind != EnvironmentSpec::Kind::None) return upright(commandLine, facts.upAxis);
     if (facts.dome) {
         const import::DomeFacts& dome = *facts.dome;
         EnvironmentSpec e;
@@ -74,7 +88,7 @@ EnvironmentSpec resolveEnvironment(const EnvironmentSpec& commandLine, const Env
         e.origin = "DomeLight <" + dome.name + ">";
         return e;
     }
-    if (directoryDefault.kind != EnvironmentSpec::Kind::None) return directoryDefault;
+    if (directoryDefault.kind != EnvironmentSpec::Kind::None) return upright(directoryDefault, facts.upAxis);
     EnvironmentSpec none;
     none.origin = "no DomeLight, no --env, no default in heliograph.json";
     return none;

@@ -8,11 +8,12 @@
 //                                                           -> the irradiance cube is baked at
 //                                                              1x1 (the Baker has no switch) and
 //                                                              never read
-//   Subdivide       no mesh subdivides                     -> no Subdivide node (OpenSubdiv)
-//   Tangents        no normal map                          -> Subdivide computes no tangents
+//   Subdivide       no mesh subdivides                     -> RenderScene runs no OpenSubdiv
+//   Tangents        no normal map                          -> no tangents are computed
 //   DecodeTextures  no material references a texture       -> the renderer decodes nothing
 //   ShadowPass      no distant light and no key light      -> RenderSettings::shadows off
-// and whether the key light is added (TurntableConfig::keyLight; not listed as left out).
+// and whether the key light is added (TurntableConfig::keyLight "auto": only for a scene with no
+// light of its own and no environment from the command line or heliograph.json; not listed).
 #pragma once
 
 #include "pipeline/turntable/turntable_config.h"

@@ -1,15 +1,19 @@
 // The settings of a turntable run: DIR/heliograph.json (defaults for the directory) overridden by
-// command-line flags. heliograph.json (every key optional):
+// command-line flags. heliograph.json (every key optional; an unknown key, a value of the wrong
+// type or out of range is refused with the file, line:column and key):
 //   {
-//     "frames": 24, "size": "512x512", "complexity": "low|medium|high|veryhigh", "fps": 24,
+//     "frames": 24, "start_frame": 1, "size": "512x512", "complexity": "low|medium|high|veryhigh",
+//     "fps": 24,
 //     "environment": {"file": "studio.hdr"} | {"sky": "sun=35,120 zenith=..."}   (+ "intensity": 1)
-//     "key_light": "auto" | true | false,      auto: only for scenes with no environment and no lights
-//     "bake": {"cube_size": 64, "lut_size": 128, "lut_samples": 32, "irradiance_size": 32,
+//     "key_light": "auto" | true | false,      auto: only for scenes with no light of their own
+//                                              (a DomeLight included) and no environment here
+//     "shadows": true,
+//     "bake": {"cube_size": 256, "lut_size": 512, "lut_samples": 32, "irradiance_size": 32,
 //              "irradiance_samples": 2048, "prefilter_samples": 1024, "mips": 0},
 //     "render": {"msaa": 4, "exposure": 0, "tonemap": "neutral|aces|none",
 //                "background": "environment|color|transparent", "ambient": [r, g, b],
 //                "shading": "multiscatter|seed"},   seed: the seed's split sum, no energy compensation
-//     "contact_sheet": {"columns": 6, "thumb_width": 160}
+//     "contact_sheet": {"columns": 6, "thumb_width": 160}   (default: ceil(sqrt(frames)), <= 256)
 //   }
 #pragma once
 
@@ -38,17 +42,32 @@ struct EnvironmentSpec {
 struct TurntableConfig {
     std::uint32_t frames = 24, width = 512, height = 512;
     std::string complexity = "medium";
+    int level = 1;  // subdivide::complexityLevel(complexity)
     double fps = 24.0;
     std::string keyLight = "auto";
     bool shadows = true;  // a shadow map where a distant or key light casts one
     EnvironmentSpec environment;  // the directory default
     bake::BakeSettings bake;
     render::RenderSettings render;
-    render::ContactSheetLayout sheet;
+    render::ContactSheetLayout sheet;  // ceil(sqrt(frames)) columns, thumbnails at most 256 wide
+    render::FrameFiles frameFiles{"frames/frame.####.png", 1};
 };
+
+// The defaults `run` and `render` share (a turntable must not depend on the command that made
+// it): the automatic cube size (source height / 2), the 512^2 BRDF LUT, 4x MSAA, PBR Neutral
+// tone mapping, the key light rule "auto", frames named frame.####.png from frame 1. Only the
+// frame count, the size and the complexity differ: 24 frames of 512^2 at medium for `run` (many
+// scenes), 36 of 1024^2 at low for `render` (usdrecord's default complexity).
+TurntableConfig turntableDefaults();
 
 // Reads dir/heliograph.json when present (InputError naming the file and key when malformed).
 TurntableConfig loadTurntableConfig(const std::filesystem::path& dir);
+
+// The rules every command applies to the same option, before any work (InputError naming
+// `where`: the flag, or heliograph.json and its key).
+void checkFrames(std::uint32_t frames, const std::string& where);   // 1..100000
+void checkCubeSize(std::uint32_t size, const std::string& where);   // a power of two, 8..16384
+void checkFinite(double value, const std::string& where);           // not NaN, not infinite
 
 // "512x512" -> (512, 512); InputError otherwise.
 std::pair<std::uint32_t, std::uint32_t> parseSize(const std::string& text, const std::string& where);

@@ -4,122 +4,87 @@
 #include "pipeline/core/version.h"
 #include "pipeline/engine/executor.h"
 #include "pipeline/turntable/discovery.h"
-#include "pipeline/turntable/scene_plan.h"
+#include "pipeline/turntable/scene_graph.h"
 #include "pipeline/turntable/turntable_config.h"
-#include "stages/bake/lut_cache.h"
-#include "stages/bake/sky_params.h"
-#include "stages/environment/environment_stages.h"
 #include "stages/import/import_stage.h"
 #include "stages/import/scene_facts.h"
+#include "pipeline/engine/file_lock.h"
+#include "stages/publish/output_dir.h"
 #include "stages/publish/publish_stage.h"
 #include "stages/publish/run_report.h"
-#include "stages/render/render_scene_stage.h"
 #include "stages/subdivide/refine.h"
-#include "stages/subdivide/subdivide_stage.h"
 
 #include <fmt/format.h>
 
 #include <chrono>
-#include <cmath>
 #include <map>
 #include <set>
 
 namespace heliograph::turntable {
 namespace fs = std::filesystem;
-using engine::NodeId;
 using nlohmann::json;
 
 namespace {
 
-// A stage instance the planner left out, with the reason (reported beside the graph's nodes).
-struct LeftOut {
-    std::string stage;
-    engine::NodeLabels labels;
-    std::string reason;
-};
+// In OUT: held while a run writes it.
+constexpr const char* kOutLockFile = ".heliograph-run.lock";
 
 struct SceneWork {
     DiscoveredScene found;
-    std::string sceneHash;
+    SceneInput input;
     NodeId import = 0;
     std::optional<import::SceneFacts> facts;  // empty when the import failed
     std::string importError;                  // set when facts is empty
     bool importInputError = false;
-    EnvironmentSpec env;
-    std::string envName;  // "studio.hdr", "SkyLight", "" = constant ambient
-    std::string envSourceHash;
-    std::optional<NodeId> bake, lut, probe;
+    EnvironmentInput env;
     NodeId publish = 0;
-    bool planned = false;
     std::string planError;
 };
-
-std::string envIdentity(const EnvironmentSpec& e, const std::string& hash) {
-    if (e.kind == EnvironmentSpec::Kind::File) return "file:" + hash;
-    if (e.kind == EnvironmentSpec::Kind::Sky) return "sky:" + e.sky;
-    return "";
-}
 
 std::string relativeTo(const fs::path& target, const fs::path& base) {
     fs::path r = fs::absolute(target).lexically_normal().lexically_relative(fs::absolute(base).lexically_normal());
     return r.empty() ? fs::absolute(target).string() : r.generic_string();
 }
 
-glm::mat3 rotationMatrix(const std::array<double, 9>& r) {
-    glm::mat3 m(1.0f);
-    for (int row = 0; row < 3; ++row)
-        for (int col = 0; col < 3; ++col) m[col][row] = float(r[3 * row + col]);
-    return m;
-}
-
-}  // namespace
-
-TurntableResult runTurntables(const TurntableOptions& o) {
-    const auto wallStart = std::chrono::steady_clock::now();
+// heliograph.json, then the flags.
+TurntableConfig runConfig(const TurntableOptions& o) {
     TurntableConfig config = loadTurntableConfig(o.dir);
     if (o.frames) {
-        if (*o.frames == 0) throw InputError("--frames", "must be at least 1");
+        checkFrames(*o.frames, "--frames");
         config.frames = *o.frames;
     }
+    if (o.startFrame) config.frameFiles.first = *o.startFrame;
     if (o.size) std::tie(config.width, config.height) = parseSize(*o.size, "--size");
     if (o.complexity) config.complexity = *o.complexity;
-    if (o.cubeSize) config.bake.cubeSize = *o.cubeSize;
-    const int level = [&] {
-        try {
-            return subdivide::complexityLevel(config.complexity);
-        } catch (const InputError&) {
-            throw InputError("--complexity", "must be low, medium, high or veryhigh, not '" + config.complexity + "'");
-        }
-    }();
+    if (o.cubeSize) {
+        checkCubeSize(*o.cubeSize, "--cube-size");
+        config.bake.cubeSize = *o.cubeSize;
+    }
+    try {
+        config.level = subdivide::complexityLevel(config.complexity);
+    } catch (const InputError&) {
+        throw InputError("--complexity", "must be low, medium, high or veryhigh, not '" + config.complexity + "'");
+    }
     if (!o.env.empty() && !fs::is_regular_file(o.env)) throw InputError(o.env.string(), "--env: no such file");
+    return config;
+}
 
-    const fs::path cacheDir = o.cache.empty() ? bake::defaultCacheDir() : o.cache;
-    engine::ArtifactCache cache(cacheDir);
-    if (!o.plan) cache.cleanStaleTemps();
-    engine::FileIndex index(cacheDir / "file-index.json");
-    Discovery found = discoverScenes(o.dir, index, o.out);
-
-    engine::Graph graph;
-    engine::GpuContext gpu(o.device);
-    engine::ExecutorOptions eo;
-    eo.jobs = std::max(1, o.jobs);
-    eo.readOnly = o.plan;
-    eo.progress = o.progress;
-
-    // Phase 1: import every scene, or read its summary from the cache (CPU, in parallel).
+// Phase 1: every scene's Import node, and its facts: from the cache's summary when it holds
+// one, else imported (CPU, in parallel).
+std::vector<SceneWork> importScenes(const Discovery& found, engine::Graph& graph, engine::Executor& ex,
+                                    engine::FileIndex& index, int jobs) {
     std::vector<SceneWork> work;
     for (const auto& s : found.scenes) {
         SceneWork w;
         w.found = s;
-        std::vector<std::pair<std::string, std::string>> layers;
-        for (const auto& [rel, abs] : s.layers) layers.emplace_back(rel, index.hash(abs));
-        for (const auto& m : s.missing) layers.emplace_back(m, "missing");
-        w.sceneHash = index.hash(s.path);
-        w.import = graph.add(std::make_shared<import::ImportStage>(s.path, layers), {}, {{"scene", {s.stem}}});
+        w.input.path = s.path;
+        w.input.stem = s.stem;
+        for (const auto& [rel, abs] : s.layers) w.input.layers.emplace_back(rel, index.hash(abs));
+        for (const auto& m : s.missing) w.input.layers.emplace_back(m, "missing");
+        w.import = addImport(graph, w.input);
         work.push_back(std::move(w));
     }
-    engine::Executor ex(graph, cache, gpu, eo);
-    engine::Executor::parallelFor(work.size(), eo.jobs, [&](std::size_t i) {
+    engine::Executor::parallelFor(work.size(), jobs, [&](std::size_t i) {
         try {
             work[i].facts = import::factsFromSummary(ex.summary(work[i].import));
         } catch (const InputError& e) {
@@ -129,130 +94,96 @@ TurntableResult runTurntables(const TurntableOptions& o) {
             work[i].importError = e.what();
         }
     });
+    return work;
+}
 
-    // Phase 2a: environments, and which of them some consumer reads the irradiance of.
+// Phase 2a: each scene's environment, and whether some scene lit by it reads its irradiance.
+std::map<std::string, bool> resolveEnvironments(std::vector<SceneWork>& work, const TurntableOptions& o,
+                                                const TurntableConfig& config, engine::FileIndex& index) {
     EnvironmentSpec commandLine;
     if (!o.env.empty()) {
         commandLine.kind = EnvironmentSpec::Kind::File;
         commandLine.file = fs::absolute(o.env).lexically_normal();
         commandLine.origin = "--env";
     }
-    std::map<std::string, bool> irradianceWanted;
+    std::map<std::string, bool> irradianceRead;
     for (auto& w : work) {
         if (!w.facts) continue;
         try {
-            w.env = resolveEnvironment(commandLine, config.environment, *w.facts, w.found.path);
-            if (w.env.kind == EnvironmentSpec::Kind::File) {
-                w.envSourceHash = index.hash(w.env.file);
-                w.envName = w.env.file.filename().string();
-            } else if (w.env.kind == EnvironmentSpec::Kind::Sky) {
-                w.envSourceHash = engine::hashText(w.env.sky);
-                w.envName = "SkyLight";
-            }
-            bool& want = irradianceWanted[envIdentity(w.env, w.envSourceHash)];
-            want = want || w.facts->needs.irradiance;
+            w.env = identify(resolveEnvironment(commandLine, config.environment, *w.facts, w.found.path), index);
+            bool& read = irradianceRead[w.env.identity()];
+            read = read || w.facts->needs.irradiance;
         } catch (const InputError& e) {
             w.planError = e.what();
         }
     }
+    return irradianceRead;
+}
 
-    // Phase 2b: the rest of each scene's graph.
-    std::vector<NodeId> sinks;
-    std::vector<LeftOut> leftOut;
-    auto leaveOut = [&](std::string stage, engine::NodeLabels labels, std::string reason) {
-        leftOut.push_back({std::move(stage), std::move(labels), std::move(reason)});
-    };
-    for (auto& w : work) {
-        if (!w.facts || !w.planError.empty()) continue;
-        const std::string& stem = w.found.stem;
-        const import::SceneFacts& facts = *w.facts;
-        const engine::NodeLabels mine{{"scene", {stem}}};
-        const engine::NodeLabels mineLit{{"scene", {stem}}, {"environment", {w.envName}}};
-        const ScenePlan plan =
-            planScene(facts, w.env, w.envName, config, irradianceWanted[envIdentity(w.env, w.envSourceHash)]);
-        for (const auto& l : plan.leftOut)
-            leaveOut(workName(l.work), l.work == Work::IrradiancePass ? mineLit : mine, l.reason);
-        if (plan.bake) {
-            bake::BakeSettings bs = config.bake;
-            if (!plan.irradiance) {
-                // No consumer reads it; the Baker has no switch to skip the pass, so it runs at 1x1.
-                bs.irradianceSize = 1;
-                bs.irradianceSourceSize = 8;
+NodeId addPublish(engine::Graph& graph, const SceneWork& w, const SceneNodes& n, const TurntableOptions& o,
+                  const TurntableConfig& config, engine::FileIndex& index) {
+    publish::PublishParams pp;
+    pp.outDir = o.out;
+    pp.stem = w.found.stem;
+    pp.assetPath = relativeTo(w.found.path, o.out / w.found.stem);
+    pp.sceneHash = index.hash(w.found.path);
+    pp.frames = config.frames;
+    pp.firstFrame = config.frameFiles.first;
+    pp.framesPerSecond = config.fps;
+    pp.environment = w.env.name;
+    pp.sourceHash = w.env.sourceHash;
+    pp.intensity = w.env.spec.intensity;
+    pp.color = w.env.spec.color;
+    pp.rotation = w.env.spec.rotation;
+    pp.ambient = n.settings.ambient;
+    pp.sceneDome = w.env.spec.origin.starts_with("DomeLight");
+    pp.metersPerUnit = w.facts->metersPerUnit;
+    std::optional<NodeId> bake, lut;
+    if (n.environment) bake = n.environment->bake, lut = n.environment->lut;
+    return graph.add(std::make_shared<publish::PublishStage>(pp), {n.render, bake, lut, std::nullopt},  // no video yet
+                     {{"scene", {w.found.stem}}});
+}
+
+// OUT/<stem>/ directories published for scenes that are no longer in DIR: listed, and removed
+// with --prune (only what holds nothing but its publish.json's files: ours to remove).
+json staleOutputs(const TurntableOptions& o, const std::vector<SceneWork>& work) {
+    json stale = json::array();
+    std::set<std::string> current;
+    for (const auto& w : work) current.insert(w.found.stem);
+    std::error_code ec;
+    if (!fs::is_directory(o.out, ec)) return stale;
+    for (const auto& e : fs::directory_iterator(o.out, ec)) {
+        if (!e.is_directory(ec) || current.count(e.path().filename().string())) continue;
+        auto m = publish::outputManifest(e.path());
+        if (!m || m->kind != publish::kOutputKindPublished) continue;
+        json s = {{"output", e.path().string()}, {"stem", e.path().filename().string()}};
+        if (o.prune && !o.plan) {
+            try {
+                publish::checkReplaceable(e.path(), publish::kOutputKindPublished, "--prune", false);
+                fs::remove_all(e.path());
+                s["status"] = "removed";
+                s["reason"] = "its scene is no longer in " + o.dir.string() + " (--prune)";
+            } catch (const InputError& x) {
+                s["status"] = "kept";
+                s["reason"] = std::string("its scene is no longer in the directory, but ") + x.what();
             }
-            std::shared_ptr<engine::Stage> bakeStage;
-            if (w.env.kind == EnvironmentSpec::Kind::File)
-                bakeStage = std::make_shared<environment::LoadEnvironmentStage>(w.env.file, w.envSourceHash, bs);
-            else
-                bakeStage = std::make_shared<environment::SkyLightStage>(bake::parseSkyParams(w.env.sky), bs);
-            w.bake = graph.add(bakeStage, {}, mineLit);
-            w.lut = graph.add(std::make_shared<environment::BrdfLutStage>(config.bake), {}, mine);
-            w.probe = graph.add(std::make_shared<environment::LightProbeStage>(w.env.intensity), {w.bake, w.lut},
-                                mineLit);
+        } else {
+            s["status"] = "stale";
+            s["reason"] = "its scene is no longer in " + o.dir.string() + ": kept (run --prune removes it)";
         }
-
-        // The scene pin: refined when some mesh subdivides.
-        NodeId scenePin = w.import;
-        if (plan.subdivide)
-            scenePin = graph.add(std::make_shared<subdivide::SubdivideStage>(level, plan.tangents), {w.import}, mine);
-
-        render::RenderSettings rs = config.render;
-        rs.width = config.width;
-        rs.height = config.height;
-        rs.frames = config.frames;
-        rs.complexity = 0;  // Subdivide already refined; the renderer only triangulates
-        rs.keyLight = plan.keyLight;
-        rs.shadows = plan.shadowPass;
-        if (plan.bake) {
-            rs.environmentRotation = rotationMatrix(w.env.rotation);
-            rs.environmentTint = w.env.color;
-        } else if (w.env.color != glm::vec3(1.0f)) {
-            rs.ambient = w.env.color;
-        }
-        std::vector<std::pair<std::string, std::string>> textures;
-        for (const auto& p : facts.textures) {
-            std::error_code ec;
-            textures.emplace_back(p, fs::is_regular_file(p, ec) ? index.hash(p) : "missing");
-        }
-        NodeId renderNode = graph.add(std::make_shared<render::RenderSceneStage>(rs, textures, config.sheet),
-                                      {scenePin, w.probe}, mine);
-
-        publish::PublishParams pp;
-        pp.outDir = o.out;
-        pp.stem = stem;
-        pp.assetPath = relativeTo(w.found.path, o.out / stem);
-        pp.sceneHash = w.sceneHash;
-        pp.frames = config.frames;
-        pp.framesPerSecond = config.fps;
-        pp.environment = w.envName;
-        pp.sourceHash = w.envSourceHash;
-        pp.intensity = w.env.intensity;
-        pp.color = w.env.color;
-        pp.rotation = w.env.rotation;
-        pp.ambient = rs.ambient;
-        w.publish = graph.add(std::make_shared<publish::PublishStage>(pp), {renderNode, w.bake, w.lut, std::nullopt}, mine);  // no video yet
-        w.planned = true;
-        sinks.push_back(w.publish);
+        stale.push_back(std::move(s));
     }
+    return stale;
+}
 
-    if (o.progress) o.progress->setTotal(graph.size());
-    if (o.plan) ex.predict(sinks);
-    else ex.runSinks(sinks);
-    if (o.progress) o.progress->done();
-
-    // The report.
-    json stages = ex.report();
-    for (const auto& l : leftOut) {
-        json j = {{"stage", l.stage}};
-        for (const auto& [group, names] : l.labels)
-            if (!names.empty() && !names[0].empty()) j[group] = names[0];
-        j["status"] = "left-out";
-        j["reason"] = l.reason;
-        j["seconds"] = 0.0;
-        stages.push_back(std::move(j));
-    }
-    json scenes = json::array();
+struct SceneCounts {
     int ok = 0, failed = 0;
-    bool allInput = true;
+    bool allInput = true;  // every failure was bad input
+};
+
+json scenesReport(const std::vector<SceneWork>& work, const engine::Executor& ex, const TurntableOptions& o,
+                  SceneCounts& counts) {
+    json scenes = json::array();
     for (const auto& w : work) {
         json s = {{"stem", w.found.stem}, {"file", relativeTo(w.found.path, o.dir)}};
         std::string error;
@@ -263,32 +194,90 @@ TurntableResult runTurntables(const TurntableOptions& o) {
             auto r = ex.record(w.publish);
             if (r.status == engine::Status::Failed) error = r.error, input = r.inputError;
         }
-        if (w.env.kind != EnvironmentSpec::Kind::None || w.facts) {
-            s["environment"] = w.envName.empty() ? "constant ambient" : w.envName;
-            s["environment_origin"] = w.env.origin;
+        if (w.facts && w.planError.empty()) {
+            s["environment"] = w.env.name.empty() ? "constant ambient" : w.env.name;
+            s["environment_origin"] = w.env.spec.origin;
         }
         if (error.empty()) {
             s["status"] = o.plan ? "planned" : "ok";
             if (!o.plan) s["output"] = (o.out / w.found.stem).string();
-            ++ok;
+            ++counts.ok;
         } else {
             s["status"] = "failed";
             s["error"] = error;
-            ++failed;
-            allInput = allInput && input;
+            ++counts.failed;
+            counts.allInput = counts.allInput && input;
         }
         scenes.push_back(std::move(s));
     }
+    return scenes;
+}
+
+json notScenesReport(const Discovery& found, const std::vector<SceneWork>& work, const fs::path& dir) {
     json notScenes = json::array();
-    for (const auto& n : found.others) notScenes.push_back({{"file", relativeTo(n.path, o.dir)}, {"reason", n.reason}});
+    for (const auto& n : found.others) notScenes.push_back({{"file", relativeTo(n.path, dir)}, {"reason", n.reason}});
     for (const auto& w : work)
         for (const auto& m : w.found.missing)
             notScenes.push_back({{"file", m}, {"reason", "referenced by " + w.found.stem + " but missing"}});
+    return notScenes;
+}
+
+}  // namespace
+
+TurntableResult runTurntables(const TurntableOptions& o) {
+    const auto wallStart = std::chrono::steady_clock::now();
+    const TurntableConfig config = runConfig(o);
+    publish::checkCreatable(o.out, "--out");
+    engine::FileLock outLock;
+    if (!o.plan) {
+        // Two runs into one OUT would mix their frames and reports: the second is refused.
+        fs::create_directories(o.out);
+        outLock = engine::FileLock::tryAcquire(o.out / kOutLockFile, engine::FileLock::Mode::Exclusive);
+        if (!outLock.locked())
+            throw InputError("--out", o.out.string() + " is being written by another heliograph run: wait for it, or "
+                                                       "choose another --out");
+    }
+    const fs::path cacheDir = o.cache.empty() ? engine::defaultCacheDir() : o.cache;
+    engine::ArtifactCache cache(cacheDir);
+    if (!o.plan) cache.cleanStaleTemps();
+    engine::FileIndex index(cacheDir / "file-index.json");
+    const Discovery found = discoverScenes(o.dir, index, o.out);
+
+    engine::Graph graph;
+    engine::GpuContext gpu(o.device);
+    engine::ExecutorOptions eo;
+    eo.jobs = std::max(1, o.jobs);
+    eo.readOnly = o.plan;
+    eo.progress = o.progress;
+    engine::Executor ex(graph, cache, gpu, eo);
+
+    std::vector<SceneWork> work = importScenes(found, graph, ex, index, eo.jobs);
+    std::map<std::string, bool> irradianceRead = resolveEnvironments(work, o, config, index);
+    // Phase 2b: the rest of each scene's graph.
+    std::vector<NodeId> sinks;
+    std::vector<LeftOut> leftOut;
+    for (auto& w : work) {
+        if (!w.facts || !w.planError.empty()) continue;
+        graph.setOutputKey(w.import, w.facts->contentHash);
+        SceneNodes n = addScene(graph, w.import, w.input, *w.facts, w.env, config, irradianceRead[w.env.identity()],
+                                index, leftOut);
+        w.publish = addPublish(graph, w, n, o, config, index);
+        sinks.push_back(w.publish);
+    }
+
+    if (o.progress) o.progress->setTotal(graph.size());
+    if (o.plan) ex.predict(sinks);
+    else ex.runSinks(sinks);
+    if (o.progress) o.progress->done();
+
+    const json stages = stagesReport(ex.report(), leftOut);
+    SceneCounts sc;
+    json scenes = scenesReport(work, ex, o, sc);
     std::map<std::string, int> counts;
     for (const auto& st : stages) ++counts[st["status"].get<std::string>()];
-
     json report = {
         {"heliograph", kVersion},
+        {"kind", publish::kOutputKindRun},
         {"command", o.plan ? "plan" : "run"},
         {"dir", o.dir.string()},
         {"out", o.out.string()},
@@ -298,9 +287,10 @@ TurntableResult runTurntables(const TurntableOptions& o) {
                       {"complexity", config.complexity}, {"cube_size", config.bake.cubeSize},
                       {"lut_size", config.bake.lutSize}}},
         {"scenes", scenes},
-        {"not_scenes", notScenes},
+        {"not_scenes", notScenesReport(found, work, o.dir)},
         {"stages", stages},
-        {"summary", {{"scenes", work.size()}, {"scenes_ok", ok}, {"scenes_failed", failed},
+        {"stale", staleOutputs(o, work)},
+        {"summary", {{"scenes", work.size()}, {"scenes_ok", sc.ok}, {"scenes_failed", sc.failed},
                      {"ran", counts["ran"]}, {"cached", counts["cached"]}, {"left_out", counts["left-out"]},
                      {"failed", counts["failed"]}}},
         {"gpu_device_created", gpu.created()},
@@ -308,8 +298,7 @@ TurntableResult runTurntables(const TurntableOptions& o) {
         {"files_reused", index.reused()},
     };
     if (gpu.created()) report["device"] = gpu.device()->info().name;
-    report["wall_seconds"] =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+    report["wall_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
     if (!o.plan) {
         index.save();
         publish::writeRunReport(o.out, report);
@@ -317,7 +306,7 @@ TurntableResult runTurntables(const TurntableOptions& o) {
     }
     TurntableResult result;
     result.report = std::move(report);
-    result.exitStatus = failed == 0 ? 0 : allInput ? 2 : 1;
+    result.exitStatus = sc.failed == 0 ? 0 : sc.allInput ? 2 : 1;
     return result;
 }
 

@@ -9,6 +9,10 @@
 //                keeps a 1x1 irradiance cube nobody reads); no textures -> no decoding; no normal
 //                maps -> no tangents; no direct light -> no shadow pass
 //
+// OUT is locked while a run writes it (a second run into it is refused, exit 2). Outputs of scenes
+// that are no longer in DIR are stale: kept and listed (report.json "stale", index.html, plan),
+// removed by --prune.
+//
 // Exit status: 0 when every scene published; 2 when some failed and every failure was bad input
 // (InputError: a broken file, a missing texture); 1 when any failure was internal.
 #pragma once
@@ -31,9 +35,11 @@ struct TurntableOptions {
     std::filesystem::path cache;  // empty: bake::defaultCacheDir()
     int jobs = 1;
     std::optional<std::uint32_t> frames;
+    std::optional<std::uint32_t> startFrame;
     std::optional<std::string> size;  // "WxH"
     std::optional<std::string> complexity;
     std::optional<std::uint32_t> cubeSize;
+    bool prune = false;  // remove the stale outputs (of scenes no longer in DIR) from OUT
     bool plan = false;  // predict only: import what must be imported to decide, write nothing
     gpu::DeviceOptions device;
     engine::Progress* progress = nullptr;

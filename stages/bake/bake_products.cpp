@@ -120,22 +120,37 @@ void writeLutKtx2(const fs::path& path, const HostTexture& lut, const json& para
     writeFileAtomic(path, ktx2::encode(k));
 }
 
+json deviceJson(const gpu::Device& device) {
+    const auto& info = device.info();
+    return {{"name", info.name}, {"type", info.type}, {"driver", info.driverName + " " + info.driverInfo}};
+}
+
 json writeBakeProducts(const fs::path& outDir, const Baker& baker, const BakeResult& result,
                        const BakeSettings& settings, const SourceInfo& source, const WriteOptions& options,
                        json extra) {
+    const Environment& env = *result.environment;
+    HostProducts host;
+    host.environment = baker.readback(*env.env_cube);
+    host.irradiance = baker.readback(*env.irradiance);
+    host.prefiltered = baker.readback(*env.prefiltered);
+    host.brdfLut = baker.readback(*env.brdf_lut);
+    host.parameters = settingsJson(settings, result.plan);
+    host.passes = result.passes;
+    host.device = deviceJson(baker.device());
+    return writeBakeProducts(outDir, host, source, options, std::move(extra));
+}
+
+json writeBakeProducts(const fs::path& outDir, const HostProducts& host, const SourceInfo& source,
+                       const WriteOptions& options, json extra) {
     auto start = std::chrono::steady_clock::now();
     StagedDirectory staged(outDir);
-    const Environment& env = *result.environment;
     json products;
-    products["environment"] =
-        writeCube(staged.path(), "environment", baker.readback(*env.env_cube), options, "environment");
-    products["irradiance"] =
-        writeCube(staged.path(), "irradiance", baker.readback(*env.irradiance), options, "irradiance");
-    products["prefiltered"] =
-        writeCube(staged.path(), "prefiltered", baker.readback(*env.prefiltered), options, "prefiltered");
+    products["environment"] = writeCube(staged.path(), "environment", host.environment, options, "environment");
+    products["irradiance"] = writeCube(staged.path(), "irradiance", host.irradiance, options, "irradiance");
+    products["prefiltered"] = writeCube(staged.path(), "prefiltered", host.prefiltered, options, "prefiltered");
     {
-        HostTexture lut = baker.readback(*env.brdf_lut);
-        writeLutKtx2(staged.path() / "brdf_lut.ktx2", lut, settingsJson(settings, result.plan));
+        const HostTexture& lut = host.brdfLut;
+        writeLutKtx2(staged.path() / "brdf_lut.ktx2", lut, host.parameters);
         products["brdf_lut"] = {{"file", "brdf_lut.ktx2"},
                                 {"format", "R16G16_SFLOAT"},
                                 {"width", lut.width},
@@ -155,12 +170,11 @@ json writeBakeProducts(const fs::path& outDir, const Baker& baker, const BakeRes
         }
     }
     json roughness = json::array();
-    for (std::uint32_t m = 0; m < env.prefiltered_mip_count; ++m)
-        roughness.push_back(mipRoughness(m, env.prefiltered_mip_count));
+    for (std::uint32_t m = 0; m < host.prefiltered.mips; ++m) roughness.push_back(mipRoughness(m, host.prefiltered.mips));
 
     json timings = json::array();
     double gpuTotal = 0, wallTotal = 0;
-    for (const auto& p : result.passes) {
+    for (const auto& p : host.passes) {
         timings.push_back({{"pass", p.name}, {"gpu_ms", p.gpuMs}, {"wall_ms", p.wallMs}});
         gpuTotal += p.gpuMs;
         wallTotal += p.wallMs;
@@ -172,12 +186,11 @@ json writeBakeProducts(const fs::path& outDir, const Baker& baker, const BakeRes
     if (!source.repairs.empty()) src["repairs"] = source.repairs;
     if (!source.skyParameters.empty()) src["sky"] = source.skyParameters;
 
-    const auto& info = baker.device().info();
     json manifest = {
         {"heliograph", kVersion},
         {"kind", "environment"},
         {"source", src},
-        {"parameters", settingsJson(settings, result.plan)},
+        {"parameters", host.parameters},
         {"conventions",
          {{"cube_faces", "Vulkan layers 0..5 = +X -X +Y -Y +Z -Z"},
           {"latlong", "USD DomeLight / OpenEXR: image centre +Z, u=0.25 -> +X, top row +Y"},
@@ -188,9 +201,17 @@ json writeBakeProducts(const fs::path& outDir, const Baker& baker, const BakeRes
            "height-correlated Smith visibility, Schlick Fresnel"}}},
         {"roughness", roughness},
         {"products", products},
-        {"device", {{"name", info.name}, {"type", info.type}, {"driver", info.driverName + " " + info.driverInfo}}},
+        {"device", host.device},
         {"timings", {{"passes", timings}, {"gpu_ms", gpuTotal}, {"bake_wall_ms", wallTotal}}}};
     for (auto& [k, v] : extra.items()) manifest[k] = v;
+    // Everything this directory holds, so a later bake knows what it may replace.
+    json files = json::array({"environment.json"});
+    for (const auto& [name, product] : products.items()) {
+        files.push_back(product["file"]);
+        if (product.contains("exr"))
+            for (const auto& e : product["exr"]) files.push_back(e);
+    }
+    manifest["files"] = files;
     manifest["timings"]["write_wall_ms"] =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     writeFileAtomic(staged.path() / "environment.json", manifest.dump(2) + "\n");

@@ -34,10 +34,26 @@ std::uint32_t chooseRadianceFormat(const HostTexture& t);
 
 nlohmann::json settingsJson(const BakeSettings& s, const BakePlan& plan);
 
+// A bake's products on the host (read back from the GPU, or decoded from a cache entry) with
+// what the manifest says about the bake that made them.
+struct HostProducts {
+    HostTexture environment, irradiance, prefiltered;
+    HostTexture brdfLut;  // RG, 2 channels
+    nlohmann::json parameters;  // settingsJson(settings, plan) of the bake
+    std::vector<PassTiming> passes;
+    nlohmann::json device;  // {name, type, driver} of the device that baked them
+};
+
 // Writes products + manifest into `outDir` (replacing it atomically). Returns the manifest.
+nlohmann::json writeBakeProducts(const std::filesystem::path& outDir, const HostProducts& products,
+                                 const SourceInfo& source, const WriteOptions& options,
+                                 nlohmann::json extra = nlohmann::json::object());
+// The same from a bake still on the GPU (reads its products back).
 nlohmann::json writeBakeProducts(const std::filesystem::path& outDir, const Baker& baker, const BakeResult& result,
                                  const BakeSettings& settings, const SourceInfo& source, const WriteOptions& options,
                                  nlohmann::json extra = nlohmann::json::object());
+// {name, type, driver} of a device, as manifests record it.
+nlohmann::json deviceJson(const gpu::Device& device);
 
 // The BRDF LUT as a KTX2 texture (R16G16_SFLOAT) and back.
 void writeLutKtx2(const std::filesystem::path& path, const HostTexture& lut, const nlohmann::json& parameters);

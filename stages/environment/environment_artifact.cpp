@@ -6,7 +6,9 @@
 #include "formats/ktx2/texel_packing.h"
 #include "pipeline/gpu/buffer.h"
 #include "pipeline/gpu/compute.h"
+#include "stages/bake/bake_products.h"
 #include "stages/bake/host_cube.h"
+#include "stages/environment/environment_stages.h"
 
 #include <cstring>
 #include <stdexcept>
@@ -50,6 +52,70 @@ void saveEnvironment(const bake::Baker& baker, const Environment& env, const jso
         {"irradiance", "E/pi (pre-divided by pi: multiply by albedo directly)"},
         {"roughness_mapping", "prefiltered mip i holds GGX roughness i/(mips-1)"}};
     out.write(kManifestFile, manifest.dump(1) + "\n");
+}
+
+bake::HostTexture readCube(const engine::ArtifactReader& in, const std::string& name) {
+    ktx2::Texture k = ktx2::decode(in.read(name), name);
+    if (k.vkFormat != kRgba32f || k.faceCount != 6 || k.width != k.height)
+        throw std::runtime_error(name + ": not an RGBA32F cube");
+    bake::HostTexture t;
+    t.width = t.height = k.width;
+    t.faces = 6;
+    t.mips = k.levelCount;
+    t.channels = 4;
+    for (const auto& level : k.levels) t.levels.push_back(ktx2::unpackFloat(level));
+    return t;
+}
+
+bake::HostTexture readLut(const engine::ArtifactReader& in) {
+    ktx2::Texture k = ktx2::decode(in.read(kLutFile), kLutFile);
+    if (k.vkFormat != 83 || k.width != k.height || k.levelCount != 1 || k.faceCount != 1)
+        throw std::runtime_error(std::string(kLutFile) + " has the wrong shape");
+    bake::HostTexture t;
+    t.width = t.height = k.width;
+    t.channels = 2;
+    t.levels.push_back(ktx2::unpackHalf(k.levels[0]));
+    return t;
+}
+
+namespace {
+bake::SourceInfo sourceInfo(const json& s) {
+    bake::SourceInfo info;
+    info.type = s.value("type", "");
+    info.path = s.value("path", "");
+    info.contentHash = s.value("content_hash", "");
+    info.width = s.value("width", 0u);
+    info.height = s.value("height", 0u);
+    if (s.contains("repairs")) info.repairs = s["repairs"];
+    info.skyParameters = s.value("sky", "");
+    return info;
+}
+
+std::vector<bake::PassTiming> passesOf(const json& passes) {
+    std::vector<bake::PassTiming> out;
+    for (const auto& p : passes)
+        out.push_back({p.at("pass").get<std::string>(), p.at("gpu_ms").get<double>(), p.at("wall_ms").get<double>()});
+    return out;
+}
+}  // namespace
+
+json writeProducts(const std::filesystem::path& dir, const engine::ArtifactReader& env, const engine::ArtifactReader& lut,
+                   bool exr, bool lutRan, double lutSeconds, json extra) {
+    const json record = json::parse(env.readText(kBakeRecordFile));
+    bake::HostProducts host;
+    host.environment = readCube(env, kEnvCubeFile);
+    host.irradiance = readCube(env, kIrradianceFile);
+    host.prefiltered = readCube(env, kPrefilteredFile);
+    host.brdfLut = readLut(lut);
+    host.parameters = record.at("parameters");
+    host.passes = passesOf(record.at("passes"));
+    host.device = record.at("device");
+    if (lutRan)
+        for (const auto& p : passesOf(json::parse(lut.readText(kBakeRecordFile)).at("passes"))) host.passes.push_back(p);
+    else
+        host.passes.push_back({"brdf_lut (cached)", 0.0, 1000.0 * lutSeconds});
+    if (record.contains("error_estimate")) extra["error_estimate"] = record["error_estimate"];
+    return bake::writeBakeProducts(dir, host, sourceInfo(record.at("source")), {exr}, std::move(extra));
 }
 
 std::shared_ptr<const gpu::Texture> uploadCube(const std::shared_ptr<const gpu::Device>& device, gpu::TexturePool& pool,

@@ -30,6 +30,19 @@ void saveEnvironment(const bake::Baker& baker, const Environment& env, const nlo
 EnvironmentPtr loadEnvironment(const engine::ArtifactReader& in, const std::shared_ptr<const gpu::Device>& device,
                                gpu::TexturePool& pool);
 
+// A cube of the artifact (kEnvCubeFile, kIrradianceFile, kPrefilteredFile) on the host, exactly
+// the texels the bake produced; and the BrdfLut stage's brdf_lut.ktx2 (RG, 2 channels).
+bake::HostTexture readCube(const engine::ArtifactReader& in, const std::string& name);
+bake::HostTexture readLut(const engine::ArtifactReader& in);
+inline constexpr const char* kLutFile = "brdf_lut.ktx2";
+
+// An environment's and the BRDF LUT's cache entries as the products a user gets (bake -o, a
+// publish's ibl/): bake::writeBakeProducts from their texels and their bake records (the LUT's
+// pass timing: `lutRan` false records it as read from the cache in `lutSeconds`).
+nlohmann::json writeProducts(const std::filesystem::path& dir, const engine::ArtifactReader& env,
+                             const engine::ArtifactReader& lut, bool exr, bool lutRan, double lutSeconds,
+                             nlohmann::json extra = nlohmann::json::object());
+
 // Uploads a cube texture (RGBA32F, all mips) from KTX2 bytes; the texture ends shader-readable.
 std::shared_ptr<const gpu::Texture> uploadCube(const std::shared_ptr<const gpu::Device>& device, gpu::TexturePool& pool,
                                                std::span<const std::uint8_t> ktx2Bytes, const std::string& name);

@@ -8,17 +8,21 @@
 #include "stages/environment/bake_settings_fields.h"
 #include "stages/environment/environment_artifact.h"
 
+#include "stages/bake/error_estimate.h"
+
 #include <fmt/format.h>
 
+#include <chrono>
 #include <cstring>
 
 namespace heliograph::environment {
+namespace fs = std::filesystem;
 using nlohmann::json;
 using engine::Value;
 
 namespace {
-constexpr int kEnvironmentFormat = 1;  // layout of environment_artifact.h
-constexpr int kLutFormat = 1;
+constexpr int kEnvironmentFormat = 2;  // layout of environment_artifact.h; 2: bake.json, the bake record
+constexpr int kLutFormat = 2;  // 2: bake.json, the bake record
 
 std::shared_ptr<bake::Baker> bakerOf(engine::StageContext& ctx) {
     return ctx.gpu->service<bake::Baker>([&] { return std::make_shared<bake::Baker>(ctx.gpu->device(), ctx.gpu->pool()); });
@@ -45,7 +49,14 @@ void BrdfLutStage::describe(engine::KeyBuilder& key) const {
 }
 
 Value BrdfLutStage::run(const engine::Inputs&, engine::StageContext& ctx) const {
-    return Value::of<gpu::Texture>(bakerOf(ctx)->bakeBrdfLut(s_, nullptr));
+    bake::PassTiming timing;
+    auto lut = bakerOf(ctx)->bakeBrdfLut(s_, &timing);
+    if (ctx.output)
+        ctx.output->write(kBakeRecordFile, json({{"device", bake::deviceJson(*ctx.gpu->device())},
+                                                 {"passes", {{{"pass", timing.name}, {"gpu_ms", timing.gpuMs},
+                                                              {"wall_ms", timing.wallMs}}}}})
+                                               .dump(1));
+    return Value::of<gpu::Texture>(std::move(lut));
 }
 
 void BrdfLutStage::save(const Value& v, engine::ArtifactWriter& out, engine::StageContext& ctx) const {
@@ -65,6 +76,46 @@ Value BrdfLutStage::load(const engine::ArtifactReader& in, engine::StageContext&
 
 
 // --- the bakes ----------------------------------------------------------------------------------
+
+void EnvironmentBakeStage::describeOptions(engine::KeyBuilder& key) const {
+    if (o_.radianceScale != 1.0f) key.add("radiance_scale", double(o_.radianceScale));
+    if (o_.errorTexels) key.add("error_texels", o_.errorTexels);
+}
+
+bake::BakeSettings EnvironmentBakeStage::bakeSettings() const {
+    bake::BakeSettings s = s_;
+    s.intensity = o_.radianceScale;
+    return s;
+}
+
+void EnvironmentBakeStage::recordBake(engine::StageContext& ctx, const bake::BakeResult& r, json source) const {
+    if (!ctx.output) return;
+    json passes = json::array();
+    for (const auto& p : r.passes) passes.push_back({{"pass", p.name}, {"gpu_ms", p.gpuMs}, {"wall_ms", p.wallMs}});
+    json record = {{"stage", name()},
+                   {"source", std::move(source)},
+                   {"parameters", bake::settingsJson(bakeSettings(), r.plan)},
+                   {"plan",
+                    {{"cube_size", r.plan.cubeSize},
+                     {"environment_mips", r.plan.envMips},
+                     {"prefiltered_mips", r.plan.prefilteredMips},
+                     {"subsamples", r.plan.subsamples}}},
+                   {"device", bake::deviceJson(*ctx.gpu->device())},
+                   {"passes", passes}};
+    if (o_.errorTexels) {
+        auto start = std::chrono::steady_clock::now();
+        const bake::Baker& baker = *bakerOf(ctx);
+        bake::HostTexture src = baker.readback(*r.source);
+        bake::reference::LatLong ll{src.width, src.height, std::move(src.levels[0])};
+        // A 256-wide reference: 1.4 degree pixels resolve even the r = 0.25 lobe (7 degrees) and
+        // cost a quarter of a 512-wide one.
+        auto errors = bake::estimateErrors(baker, r, bakeSettings(), ll, o_.errorTexels, 256);
+        record["error_estimate"] = bake::errorsJson(errors, 256);
+        record["error_estimate"]["wall_ms"] =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    }
+    ctx.output->write(kBakeRecordFile, record.dump(1));
+}
 
 void EnvironmentBakeStage::save(const Value& v, engine::ArtifactWriter& out, engine::StageContext& ctx) const {
     json info = sourceInfo();
@@ -93,6 +144,7 @@ json EnvironmentBakeStage::summarize(const Value& v) const {
 void LoadEnvironmentStage::describe(engine::KeyBuilder& key) const {
     key.add("content", hash_).add("tint", fmt::format("{:.9g},{:.9g},{:.9g}", tint_.x, tint_.y, tint_.z));
     describeBakeSettings(key, s_);
+    describeOptions(key);
     addBakeSpirv(key);
 }
 
@@ -103,21 +155,30 @@ json LoadEnvironmentStage::sourceInfo() const {
 
 Value LoadEnvironmentStage::run(const engine::Inputs&, engine::StageContext& ctx) const {
     image::LatLongImage img = image::loadLatLong(path_);
-    if (img.repairs.total())
-        ctx.warn(fmt::format("{}: replaced {} bad pixel values (NaN, Inf or negative)", path_.filename().string(),
-                             img.repairs.total()));
+    const auto& rep = img.repairs;
+    if (rep.total())
+        ctx.warn(fmt::format("{}: replaced {} bad pixel values (NaN {}, +Inf {}, -Inf {}, negative {})", path_.string(),
+                             rep.total(), rep.nan, rep.posInf, rep.negInf, rep.negative));
     if (tint_ != glm::vec3(1.0f)) {
         auto& px = img.image.pixels;
         for (std::size_t i = 0; i + 3 < px.size(); i += 4) px[i] *= tint_.x, px[i + 1] *= tint_.y, px[i + 2] *= tint_.z;
     }
     auto r = bakerOf(ctx)->bakeLatLong(img.image.pixels.data(), std::uint32_t(img.image.width),
-                                       std::uint32_t(img.image.height), s_, nullptr, path_.string());
+                                       std::uint32_t(img.image.height), bakeSettings(), nullptr, path_.string());
+    recordBake(ctx, r,
+               {{"type", "latlong"},
+                {"path", fs::absolute(path_).lexically_normal().string()},
+                {"content_hash", hash_},
+                {"width", img.image.width},
+                {"height", img.image.height},
+                {"repairs", bake::repairsJson(rep)}});
     return Value::of<Environment>(r.environment);
 }
 
 void SkyLightStage::describe(engine::KeyBuilder& key) const {
     key.add("sky", sky_.canonical());
     describeBakeSettings(key, s_);
+    describeOptions(key);
     addBakeSpirv(key);
     key.addSpirv("bake/sky.comp");
 }
@@ -125,7 +186,10 @@ void SkyLightStage::describe(engine::KeyBuilder& key) const {
 json SkyLightStage::sourceInfo() const { return {{"type", "sky"}, {"sky", sky_.canonical()}}; }
 
 Value SkyLightStage::run(const engine::Inputs&, engine::StageContext& ctx) const {
-    return Value::of<Environment>(bakerOf(ctx)->bakeSky(sky_, s_, nullptr).environment);
+    auto r = bakerOf(ctx)->bakeSky(sky_, bakeSettings(), nullptr);
+    recordBake(ctx, r,
+               {{"type", "sky"}, {"sky", sky_.canonical()}, {"width", 4 * r.plan.cubeSize}, {"height", 2 * r.plan.cubeSize}});
+    return Value::of<Environment>(r.environment);
 }
 
 void SkyTextureStage::describe(engine::KeyBuilder& key) const {

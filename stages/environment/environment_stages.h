@@ -1,6 +1,7 @@
 // The seed's environment nodes as stage kinds, plus the BRDF LUT bake on its own:
 //
 //   BrdfLut            (LUT parameters)            -> gpu::Texture   baked once per parameters, shared
+//                                                                    (the one BRDF LUT cache)
 //   LoadEnvironment    (HDR/EXR file content)      -> Environment    bakes once per content change
 //   SkyLight           (SkyParams)                 -> Environment    procedural sky, same bake passes
 //   SkyTexture         (SkyParams, height)         -> gpu::Texture   the sky's lat-long alone
@@ -22,10 +23,28 @@
 #include <filesystem>
 #include <string>
 
+namespace heliograph::bake {
+struct BakeResult;
+}
+
 namespace heliograph::environment {
 
 // The bake parameters an environment's products depend on (not the LUT's, not intensity).
 void describeBakeSettings(engine::KeyBuilder& key, const bake::BakeSettings& s);
+
+// What the bake stages (BrdfLut included) record beside their products: the source (type,
+// path, content hash, size, repaired pixels), parameters and plan, the device that baked, its
+// passes' timings and, when asked, the error estimate.
+inline constexpr const char* kBakeRecordFile = "bake.json";
+
+struct BakeOptions {
+    // Multiplies the source's radiance (`bake --intensity`). 1 in a turntable run, where a
+    // DomeLight's intensity is the LightProbe's, so changing it re-bakes nothing.
+    float radianceScale = 1.0f;
+    // > 0: measure the products at this many texels each against an fp64 reference over the
+    // bake's own source (bake/error_estimate.h), recorded as "error_estimate".
+    std::uint32_t errorTexels = 0;
+};
 
 class BrdfLutStage final : public engine::Stage {
 public:
@@ -55,9 +74,19 @@ public:
     nlohmann::json summarize(const engine::Value& v) const override;
 
 protected:
-    explicit EnvironmentBakeStage(bake::BakeSettings settings) : s_(std::move(settings)) { s_.intensity = 1.0f; }
+    explicit EnvironmentBakeStage(bake::BakeSettings settings, BakeOptions options = {})
+        : s_(std::move(settings)), o_(options) {
+        s_.intensity = 1.0f;
+    }
     virtual nlohmann::json sourceInfo() const = 0;
+    // The key lines of the options (none at their defaults, so a turntable's keys stay put).
+    void describeOptions(engine::KeyBuilder& key) const;
+    // The settings the Baker runs with (the radiance scale as its intensity).
+    bake::BakeSettings bakeSettings() const;
+    // Writes kBakeRecordFile into ctx.output (error estimate included when asked).
+    void recordBake(engine::StageContext& ctx, const bake::BakeResult& result, nlohmann::json source) const;
     bake::BakeSettings s_;
+    BakeOptions o_;
 };
 
 class LoadEnvironmentStage final : public EnvironmentBakeStage {
@@ -65,8 +94,11 @@ public:
     // path: the lat-long file; contentHash: its hash (the key uses it, not the path);
     // tint: multiplies every pixel before the bake (a DomeLight's inputs:color).
     LoadEnvironmentStage(std::filesystem::path path, std::string contentHash, bake::BakeSettings settings,
-                         glm::vec3 tint = glm::vec3(1.0f))
-        : EnvironmentBakeStage(std::move(settings)), path_(std::move(path)), hash_(std::move(contentHash)), tint_(tint) {}
+                         glm::vec3 tint = glm::vec3(1.0f), BakeOptions options = {})
+        : EnvironmentBakeStage(std::move(settings), options),
+          path_(std::move(path)),
+          hash_(std::move(contentHash)),
+          tint_(tint) {}
     std::string name() const override { return "LoadEnvironment"; }
     std::uint32_t version() const override { return 1; }
     void describe(engine::KeyBuilder& key) const override;
@@ -81,8 +113,8 @@ private:
 
 class SkyLightStage final : public EnvironmentBakeStage {
 public:
-    SkyLightStage(bake::SkyParams sky, bake::BakeSettings settings)
-        : EnvironmentBakeStage(std::move(settings)), sky_(sky) {}
+    SkyLightStage(bake::SkyParams sky, bake::BakeSettings settings, BakeOptions options = {})
+        : EnvironmentBakeStage(std::move(settings), options), sky_(sky) {}
     std::string name() const override { return "SkyLight"; }
     std::uint32_t version() const override { return 1; }
     void describe(engine::KeyBuilder& key) const override;

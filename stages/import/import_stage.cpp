@@ -16,11 +16,20 @@ constexpr int kSceneFormat = scene::kSceneCodecVersion;
 void ImportStage::describe(engine::KeyBuilder& key) const {
     key.add("file", path_.filename().string());
     for (const auto& [rel, hash] : layers_) key.add("layer:" + rel, hash);
+    for (const auto& [set, selection] : options_.variantSelections) key.add("variant:" + set, selection);
+    for (const auto& [set, names] : options_.variantFallbacks) {
+        std::string joined;
+        for (const auto& n : names) joined += (joined.empty() ? "" : ",") + n;
+        key.add("variant-fallback:" + set, joined);
+    }
+    if (!options_.sessionLayer.empty()) key.add("session-layer", options_.sessionLayer);
+    if (!options_.assetRoot.empty()) key.add("asset-root", options_.assetRoot);
+    if (options_.allowOutsideRoot) key.add("allow-outside-root", 1);
     key.add("format", kSceneFormat);
 }
 
 Value ImportStage::run(const engine::Inputs&, engine::StageContext&) const {
-    return Value::make<scene::Scene>(importScene(path_));
+    return Value::make<scene::Scene>(importScene(path_, options_));
 }
 
 void ImportStage::save(const Value& v, engine::ArtifactWriter& out, engine::StageContext&) const {

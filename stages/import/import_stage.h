@@ -5,6 +5,7 @@
 
 #include "formats/scene.h"
 #include "pipeline/engine/stage.h"
+#include "stages/import/import_scene.h"
 
 #include <filesystem>
 #include <string>
@@ -17,11 +18,14 @@ class ImportStage final : public engine::Stage {
 public:
     // path: the scene file. layers: (path relative to the scene's directory, content hash) of
     // the scene file itself and every layer it composes (sublayers, references, payloads,
-    // glTF buffers): composition depends on their names and their bytes.
-    ImportStage(std::filesystem::path path, std::vector<std::pair<std::string, std::string>> layers)
-        : path_(std::move(path)), layers_(std::move(layers)) {}
+    // glTF buffers): composition depends on their names and their bytes; a session layer's
+    // closure is among them, named "session:" + its path. options: variant selections and
+    // fallbacks, the session layer and the asset root, all part of the key.
+    ImportStage(std::filesystem::path path, std::vector<std::pair<std::string, std::string>> layers,
+                ImportOptions options = {})
+        : path_(std::move(path)), layers_(std::move(layers)), options_(std::move(options)) {}
     std::string name() const override { return "Import"; }
-    std::uint32_t version() const override { return 4; }  // 2: typed SceneFacts; 3: MaterialX layers; 4: primvar readers, texture fallbacks
+    std::uint32_t version() const override { return 5; }  // 2: typed SceneFacts; 3: MaterialX layers; 4: primvar readers, texture fallbacks; 5: SceneFacts with metersPerUnit, contentHash
     const std::type_info& outputType() const override { return typeid(scene::Scene); }
     void describe(engine::KeyBuilder& key) const override;
     engine::Value run(const engine::Inputs&, engine::StageContext& ctx) const override;
@@ -34,6 +38,7 @@ public:
 private:
     std::filesystem::path path_;
     std::vector<std::pair<std::string, std::string>> layers_;
+    ImportOptions options_;
 };
 
 struct SceneFacts;

@@ -1,6 +1,8 @@
 #include "stages/import/scene_facts.h"
 
+#include "formats/scene_codec.h"
 #include "formats/scene_fields.h"
+#include "pipeline/core/hash.h"
 
 #include <algorithm>
 
@@ -8,6 +10,9 @@ namespace heliograph::import {
 
 SceneFacts sceneFacts(const scene::Scene& s) {
     SceneFacts f;
+    scene::Scene anonymous = s;
+    anonymous.sourcePath.clear();
+    f.contentHash = hashBytes(scene::encodeScene(anonymous));
     f.meshes = s.meshes.size();
     for (const auto& m : s.meshes)
         if (m.subdivision.scheme != scene::SubdivisionScheme::None && !m.faceVertexCounts.empty())
@@ -21,6 +26,7 @@ SceneFacts sceneFacts(const scene::Scene& s) {
                 std::find(f.textures.begin(), f.textures.end(), t->path) == f.textures.end())
                 f.textures.push_back(t->path);
     f.upAxis = s.upAxis;
+    f.metersPerUnit = s.metersPerUnit;
     for (const auto& l : s.lights) {
         if (l.type != scene::LightType::Dome) continue;
         DomeFacts d;
@@ -39,6 +45,11 @@ SceneFacts sceneFacts(const scene::Scene& s) {
         break;
     }
     f.warnings = s.warnings;
+    // A scene is lit by its first DomeLight: any other is said to be ignored, not dropped silently.
+    for (const auto& l : s.lights)
+        if (l.type == scene::LightType::Dome && f.dome && l.name != f.dome->name)
+            f.warnings.push_back(s.sourcePath + ": DomeLight <" + l.name + "> is ignored: a scene is lit by one "
+                                 "DomeLight, its first (<" + f.dome->name + ">)");
     return f;
 }
 

@@ -27,11 +27,15 @@ struct DomeFacts {
 };
 
 struct SceneFacts {
+    // The imported scene's bytes (formats/scene_codec.h) without its source path: consumers are
+    // keyed by it, so a comment added to a layer, or a renamed file, re-renders nothing.
+    std::string contentHash;
     std::uint64_t meshes = 0;
     std::vector<std::string> subdivide;  // meshes whose scheme is not none (OpenSubdiv runs)
     render::RenderPlan needs;            // the renderer's needs() without a key light
     std::vector<std::string> textures;   // every external texture file a material names
     scene::UpAxis upAxis = scene::UpAxis::Y;
+    double metersPerUnit = 0.01;
     std::optional<DomeFacts> dome;
     std::vector<std::string> warnings;
 };
@@ -51,11 +55,13 @@ void fields(V& v, DomeFacts& d) {
 
 template <typename V>
 void fields(V& v, SceneFacts& f) {
+    v("content_hash", f.contentHash);
     v("meshes", f.meshes);
     v("subdivide", f.subdivide);
     v("needs", f.needs);
     v("textures", f.textures);
     v("up_axis", f.upAxis);
+    v("meters_per_unit", f.metersPerUnit);
     v("dome", f.dome);
     v("warnings", f.warnings);
 }

@@ -35,8 +35,9 @@ std::string turntableUsda(const TurntableLayer& t) {
     const std::uint32_t n = std::max(1u, t.frames);
     std::string spin = t.zUp ? "rotateZ" : "rotateY";
     std::string samples;
+    // Time code = frame number, so `usdrecord --frames first:last` names its images as we do.
     for (std::uint32_t i = 0; i < n; ++i)
-        samples += fmt::format("            {}: {},\n", i, usdNumber(360.0 * double(i) / double(n)));
+        samples += fmt::format("            {}: {},\n", t.firstFrame + i, usdNumber(360.0 * double(i) / double(n)));
     // USD camera lenses are in tenths of a scene unit; keep the default vertical aperture and
     // choose the focal length that gives the renderer's field of view.
     const double vAperture = 15.2908;
@@ -44,9 +45,10 @@ std::string turntableUsda(const TurntableLayer& t) {
     std::string out;
     out += "#usda 1.0\n(\n";
     out += "    defaultPrim = \"Turntable\"\n";
-    out += fmt::format("    endTimeCode = {}\n", n - 1);
+    out += fmt::format("    endTimeCode = {}\n", t.firstFrame + n - 1);
     out += fmt::format("    framesPerSecond = {}\n", usdNumber(t.framesPerSecond));
-    out += "    startTimeCode = 0\n";
+    out += fmt::format("    metersPerUnit = {}\n", usdNumber(t.metersPerUnit));
+    out += fmt::format("    startTimeCode = {}\n", t.firstFrame);
     out += "    subLayers = [\n        @./lighting.usda@\n    ]\n";
     out += fmt::format("    timeCodesPerSecond = {}\n", usdNumber(t.framesPerSecond));
     out += fmt::format("    upAxis = \"{}\"\n", t.zUp ? "Z" : "Y");
@@ -81,7 +83,9 @@ std::string lightingUsda(const LightingLayer& l) {
     out += "#usda 1.0\n(\n    defaultPrim = \"Lighting\"\n";
     out += fmt::format("    upAxis = \"{}\"\n)\n\n", l.zUp ? "Z" : "Y");
     out += "def Xform \"Lighting\"\n{\n";
-    out += "    def DomeLight \"Environment\" (\n        customData = {\n            dictionary heliograph = {\n";
+    // With the asset's own DomeLight the products hang on a Scope: one light in the stage.
+    const char* holder = l.sceneDome ? "Scope \"Environment\"" : "DomeLight \"Environment\"";
+    out += fmt::format("    def {} (\n        customData = {{\n            dictionary heliograph = {{\n", holder);
     auto entry = [&](const char* name, const std::string& value) {
         if (!value.empty()) out += fmt::format("                string {} = \"{}\"\n", name, value);
     };
@@ -97,14 +101,18 @@ std::string lightingUsda(const LightingLayer& l) {
         entry("specularHash", l.specularHash);
     }
     out += "            }\n        }\n    )\n    {\n";
-    if (l.constantAmbient) {
+    if (l.constantAmbient && !l.sceneDome) {
         out += fmt::format("        color3f inputs:color = {}\n", tuple3(glm::dvec3(l.ambient)));
         out += "        float inputs:intensity = 1\n";
-    } else {
-        out += fmt::format("        color3f inputs:color = {}\n", tuple3(glm::dvec3(l.color)));
-        out += fmt::format("        float inputs:intensity = {}\n", usdNumber(l.intensity));
-        out += fmt::format("        asset inputs:texture:file = @{}@\n", l.radianceFile);
-        out += "        token inputs:texture:format = \"latlong\"\n";
+    } else if (!l.constantAmbient) {
+        if (!l.sceneDome) {
+            out += fmt::format("        color3f inputs:color = {}\n", tuple3(glm::dvec3(l.color)));
+            out += fmt::format("        float inputs:intensity = {}\n", usdNumber(l.intensity));
+            out += fmt::format("        asset inputs:texture:file = @{}@\n", l.radianceFile);
+            out += "        token inputs:texture:format = \"latlong\"\n";
+        } else {
+            out += fmt::format("        custom asset pipeline:ibl:radiance = @{}@\n", l.radianceFile);
+        }
         auto asset = [&](const char* name, const std::string& file) {
             if (!file.empty()) out += fmt::format("        custom asset pipeline:ibl:{} = @{}@\n", name, file);
         };
@@ -113,11 +121,13 @@ std::string lightingUsda(const LightingLayer& l) {
         asset("irradiance", l.irradianceFile);
         asset("specular", l.specularFile);
         out += fmt::format("        custom int pipeline:ibl:specularMipCount = {}\n", l.specularMipCount);
-        const auto& r = l.rotation;
-        // Row-vector convention: row i of the USD matrix is the image of axis i.
-        std::array<double, 16> m{r[0], r[3], r[6], 0, r[1], r[4], r[7], 0, r[2], r[5], r[8], 0, 0, 0, 0, 1};
-        out += fmt::format("        matrix4d xformOp:transform = {}\n", matrix4(m));
-        out += "        uniform token[] xformOpOrder = [\"xformOp:transform\"]\n";
+        if (!l.sceneDome) {
+            const auto& r = l.rotation;
+            // Row-vector convention: row i of the USD matrix is the image of axis i.
+            std::array<double, 16> m{r[0], r[3], r[6], 0, r[1], r[4], r[7], 0, r[2], r[5], r[8], 0, 0, 0, 0, 1};
+            out += fmt::format("        matrix4d xformOp:transform = {}\n", matrix4(m));
+            out += "        uniform token[] xformOpOrder = [\"xformOp:transform\"]\n";
+        }
     }
     out += "    }\n}\n";
     return out;

@@ -21,18 +21,23 @@ struct TurntableLayer {
     std::string sceneHash;      // content hash of the scene file
     bool zUp = false;
     std::uint32_t frames = 1;
+    std::uint32_t firstFrame = 1;  // time code of frame 0: frame.####.png is numbered by time code
     double framesPerSecond = 24.0;
     glm::dvec3 pivot{0.0};      // the renderer spins about this point
     std::array<double, 16> cameraEyeToWorld{};  // column-major (USD row-vector rows)
     double verticalFov = 0.5;   // radians
     double aspect = 1.0;        // width / height
     double nearClip = 0.01, farClip = 100.0;
+    double metersPerUnit = 0.01;  // the source's (USD's fallback is centimetres)
 };
 std::string turntableUsda(const TurntableLayer& t);
 
 struct LightingLayer {
     bool zUp = false;
     bool constantAmbient = true;
+    // The asset's own DomeLight lights it: the layer adds no light, only the IBL products (on a
+    // Scope), so the composed stage holds one DomeLight.
+    bool sceneDome = false;
     glm::vec3 ambient{0.03f};
     std::string environment;  // source name: "studio.hdr", "SkyLight"
     std::string sourceHash;   // content hash of the source (file) or the sky parameters

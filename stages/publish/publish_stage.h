@@ -1,9 +1,11 @@
 // Publish: one scene's turntable into OUT/<stem>/:
 //   frames/frame_####.png, contact_sheet.png      (copied from the RenderScene artifact)
 //   turntable.mp4 | .webm | .gif                  (copied from the EncodeVideo artifact, if any)
-//   ibl/radiance.exr, ibl/*.ktx2                  (copied from the environment and LUT artifacts)
+//   ibl/                                          (the products as `bake` writes them, and the
+//                                                  DomeLight's lat-long radiance.exr)
 //   turntable.usda, lighting.usda                 (layers.h)
-//   publish.json                                  (the key it was published for, every file's hash)
+//   publish.json                                  (the key it was published for, every file's
+//                                                  size, mtime and hash; kind "published turntable")
 // The directory is built under a temporary name and renamed into place, so OUT/<stem>/ is
 // always a whole publish. upToDate(key) reads publish.json: a no-op run publishes nothing.
 #pragma once
@@ -25,6 +27,7 @@ struct PublishParams {
     std::string assetPath;  // the scene file, relative to OUT/<stem>/
     std::string sceneHash;
     std::uint32_t frames = 1;
+    std::uint32_t firstFrame = 1;  // the first frame's number and time code
     double framesPerSecond = 24.0;
     // Lighting, as resolved for this scene.
     std::string environment;  // source name; empty: constant ambient
@@ -33,6 +36,8 @@ struct PublishParams {
     glm::vec3 color{1.0f};
     std::array<double, 9> rotation{1, 0, 0, 0, 1, 0, 0, 0, 1};
     glm::vec3 ambient{0.03f};
+    bool sceneDome = false;      // the light is the asset's own DomeLight (none is added)
+    double metersPerUnit = 0.01;  // the source's, for turntable.usda
 };
 
 // NotKeyed: where the scene is published is not what is published.
@@ -43,6 +48,7 @@ void fields(V& v, PublishParams& p) {
     v("asset_path", p.assetPath);
     v("scene_hash", p.sceneHash);
     v("frames", p.frames);
+    v("first_frame", p.firstFrame);
     v("fps", p.framesPerSecond);
     v("environment", p.environment);
     v("source_hash", p.sourceHash);
@@ -50,6 +56,8 @@ void fields(V& v, PublishParams& p) {
     v("color", p.color);
     v("rotation", p.rotation);
     v("ambient", p.ambient);
+    v("scene_dome", p.sceneDome);
+    v("meters_per_unit", p.metersPerUnit);
 }
 
 class PublishStage final : public engine::Stage {

@@ -47,7 +47,7 @@ constexpr const char* kStyle =
     ".scrubber input{width:100%}.hint{color:#888;font-size:12px}"
     "table{border-collapse:collapse;margin:.3em 0}td,th{padding:2px 10px;border-bottom:1px solid #333;"
     "text-align:left}td.n{text-align:right;font-variant-numeric:tabular-nums}"
-    ".ran{color:#f0c674}.cached{color:#8abeb7}.left-out{color:#888}.failed,.err{color:#cc6666}"
+    ".ran{color:#f0c674}.cached,.ok{color:#8abeb7}.left-out{color:#888}.failed,.err{color:#cc6666}"
     ".err{white-space:pre-wrap}";
 
 // Steps a scrubber's frames; frames are preloaded so stepping shows each at once.
@@ -109,7 +109,7 @@ std::string media(const std::string& stem, const json& files, const json& settin
     std::vector<std::string> frames;
     std::string videoFile;
     for (auto& [name, f] : files.items()) {
-        if (name.starts_with("frames/") && name.ends_with(".png")) frames.push_back(stem + "/" + name);
+        if (name.starts_with("frames/") && name.ends_with(".png")) frames.push_back(urlSegment(stem) + "/" + name);
         if (name.starts_with("turntable.") && !name.ends_with(".usda")) videoFile = name;
     }
     std::sort(frames.begin(), frames.end());
@@ -120,7 +120,7 @@ std::string media(const std::string& stem, const json& files, const json& settin
     if (!videoFile.empty())
         m += fmt::format("<figure><video src=\"{}/{}\" width=\"{}\" height=\"{}\" controls loop muted autoplay "
                          "playsinline></video><figcaption>{} ({}), loops</figcaption></figure>\n",
-                         escape(stem), escape(videoFile), shownW, shownH, escape(videoFile),
+                         escape(urlSegment(stem)), escape(videoFile), shownW, shownH, escape(videoFile),
                          bytesText(files[videoFile].value("bytes", std::uint64_t(0))));
     if (!frames.empty()) {
         json list = frames;
@@ -136,8 +136,10 @@ std::string media(const std::string& stem, const json& files, const json& settin
 std::string sceneSection(const json& sc, const std::vector<json>& rows, const json& disk, const json& settings) {
     const std::string stem = sc.value("stem", "");
     const bool ok = sc.value("status", "") == "ok";
+    // Links name the scene's folder percent-encoded (a '%' or '#' in a stem is a character, not a URL's).
+    const std::string url = escape(urlSegment(stem));
     std::string h = fmt::format("<section class=\"scene\" id=\"scene-{0}\">\n<h2>{0} <small class=\"{1}\">{2}</small></h2>\n",
-                                escape(stem), ok ? "cached" : "failed", escape(sc.value("status", "")));
+                                escape(stem), ok ? "ok" : "failed", escape(sc.value("status", "")));
     h += fmt::format("<p>{} &middot; environment: {}{}</p>\n", escape(sc.value("file", "")),
                      escape(sc.value("environment", "constant ambient")),
                      sc.contains("environment_origin") ? " (" + escape(sc["environment_origin"].get<std::string>()) + ")"
@@ -148,19 +150,19 @@ std::string sceneSection(const json& sc, const std::vector<json>& rows, const js
         h += media(stem, files, settings);
         if (files.contains("contact_sheet.png"))
             h += fmt::format("<h3>Contact sheet</h3>\n<img src=\"{}/contact_sheet.png\" alt=\"contact sheet\">\n",
-                             escape(stem));
+                             url);
         h += "<h3>Environment</h3>\n";
         if (files.contains("ibl/environment.png"))
-            h += fmt::format("<img src=\"{}/ibl/environment.png\" alt=\"environment\" width=\"256\">\n", escape(stem));
+            h += fmt::format("<img src=\"{}/ibl/environment.png\" alt=\"environment\" width=\"256\">\n", url);
         if (files.contains("ibl/environment.json")) h += bakeErrors(disk.value("environment", json()));
         else h += "<p class=\"hint\">Constant ambient: nothing was baked.</p>\n";
         if (files.contains("thumbnails/" + stem + ".png")) {
             h += "<h3>Thumbnail and cards</h3>\n";
-            h += fmt::format("<img src=\"{0}/thumbnails/{0}.png\" alt=\"thumbnail\" width=\"128\"> ", escape(stem));
+            h += fmt::format("<img src=\"{0}/thumbnails/{0}.png\" alt=\"thumbnail\" width=\"128\"> ", url);
             for (const char* face : {"XPos", "XNeg", "YPos", "YNeg", "ZPos", "ZNeg"})
                 if (files.contains(fmt::format("cards/{}_{}.png", stem, face)))
                     h += fmt::format("<img src=\"{0}/cards/{0}_{1}.png\" alt=\"card {1}\" title=\"{1}\" width=\"96\"> ",
-                                     escape(stem), face);
+                                     url, face);
             h += "\n";
         }
     }
@@ -169,7 +171,7 @@ std::string sceneSection(const json& sc, const std::vector<json>& rows, const js
         h += "<h3>USD layers</h3>\n<ul>\n";
         for (auto& [name, f] : files.items())
             if (name.ends_with(".usda") || name.ends_with(".usd") || name.ends_with(".usdc"))
-                h += fmt::format("<li><a href=\"{0}/{1}\">{1}</a></li>\n", escape(stem), escape(name));
+                h += fmt::format("<li><a href=\"{0}/{1}\">{1}</a></li>\n", url, escape(name));
         h += "</ul>\n<h3>Files</h3>\n<table><tr><th>file</th><th>size</th></tr>\n";
         std::uint64_t total = 0, frameBytes = 0;
         int frameCount = 0;
@@ -180,7 +182,7 @@ std::string sceneSection(const json& sc, const std::vector<json>& rows, const js
                 frameBytes += b, ++frameCount;
                 continue;
             }
-            h += fmt::format("<tr><td><a href=\"{0}/{1}\">{1}</a></td><td class=\"n\">{2}</td></tr>\n", escape(stem),
+            h += fmt::format("<tr><td><a href=\"{0}/{1}\">{1}</a></td><td class=\"n\">{2}</td></tr>\n", url,
                              escape(name), bytesText(b));
         }
         if (frameCount)
@@ -219,6 +221,13 @@ std::string indexHtml(const json& report, const json& scenesOnDisk) {
         h += sceneSection(sc, byScene[stem], scenesOnDisk.value(stem, json::object()), settings);
     }
     if (!shared.empty()) h += "<h2>Shared stages</h2>\n" + stageTable(shared);
+    if (report.contains("stale") && !report["stale"].empty()) {
+        h += "<h2>Stale outputs</h2><ul>\n";
+        for (const auto& st : report["stale"])
+            h += fmt::format("<li>{} ({}): {}</li>\n", escape(st.value("stem", "")), escape(st.value("status", "")),
+                             escape(st.value("reason", "")));
+        h += "</ul>\n";
+    }
     if (report.contains("not_scenes") && !report["not_scenes"].empty()) {
         h += "<h2>Files that are not scenes</h2><ul>\n";
         for (const auto& n : report["not_scenes"])

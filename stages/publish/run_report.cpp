@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <cctype>
 #include <fstream>
 
 namespace heliograph::publish {
@@ -12,6 +13,17 @@ using nlohmann::json;
 void writeRunReport(const std::filesystem::path& outDir, const json& report) {
     std::filesystem::create_directories(outDir);
     writeFileAtomic(outDir / "report.json", report.dump(2) + "\n");
+}
+
+// A path segment as a URL writes it: RFC 3986 unreserved characters as they are, every other
+// byte percent-encoded ("pct%20" -> "pct%2520", "a#b" -> "a%23b").
+std::string urlSegment(const std::string& segment) {
+    std::string out;
+    for (unsigned char c : segment) {
+        if (std::isalnum(c) || c == '-' || c == '.' || c == '_' || c == '~') out += char(c);
+        else out += fmt::format("%{:02X}", c);
+    }
+    return out;
 }
 
 json scenesOnDisk(const std::filesystem::path& outDir, const json& report) {

@@ -16,6 +16,8 @@ void writeRunReport(const std::filesystem::path& outDir, const nlohmann::json& r
 // "environment": ibl/environment.json} as writeIndexHtml reads them from OUT/<stem>/.
 std::string indexHtml(const nlohmann::json& report, const nlohmann::json& scenesOnDisk = nlohmann::json::object());
 nlohmann::json scenesOnDisk(const std::filesystem::path& outDir, const nlohmann::json& report);
+// A path segment percent-encoded for an href (every byte but RFC 3986's unreserved ones).
+std::string urlSegment(const std::string& segment);
 void writeIndexHtml(const std::filesystem::path& outDir, const nlohmann::json& report);
 
 }  // namespace heliograph::publish

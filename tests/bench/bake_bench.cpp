@@ -12,7 +12,6 @@
 #include "stages/bake/brdf_reference.h"
 #include "stages/bake/cube_math.h"
 #include "stages/bake/error_estimate.h"
-#include "stages/bake/lut_cache.h"
 #include "stages/bake/reference.h"
 
 #include <fmt/format.h>
@@ -162,13 +161,12 @@ int main(int argc, char** argv) {
     s.cubeSize = cube;
     // "LUT from cache": the LUT is baked once up front and not timed (heliograph bake reads it
     // from the cache; the cache code is not linked here, to keep OpenImageIO out of the binary).
-    bake::LutLookup lut;
-    lut.lut = baker.bakeBrdfLut(s, &lut.timing);
+    const auto lut = baker.bakeBrdfLut(s, nullptr);
     std::map<std::string, std::vector<double>> gpuMs;
     std::vector<double> wall;
     for (std::uint32_t r = 0; r <= runs; ++r) {
         auto start = std::chrono::steady_clock::now();
-        auto res = baker.bakeLatLong(img.rgba.data(), img.width, img.height, s, lut.lut, input.empty() ? "synthetic" : input);
+        auto res = baker.bakeLatLong(img.rgba.data(), img.width, img.height, s, lut, input.empty() ? "synthetic" : input);
         double w = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         if (r == 0) continue;  // the first run includes shader compilation (LLVM on lavapipe)
         wall.push_back(w);

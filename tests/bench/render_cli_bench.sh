@@ -2,7 +2,8 @@
 # The issue-4 render benchmark through the real CLI (measures; asserts nothing): a 96 x 48 quad
 # Catmull-Clark torus cage (4608 quads; --complexity veryhigh = level 3 = 589,824 triangles),
 # gold, under the procedural sky, 36 frames at 1024^2 with 4x MSAA, PNGs and contact sheet
-# written. Prints wall seconds and peak RSS of each run (start-up, bake, refinement included).
+# written. Prints wall seconds and peak RSS of each run (start-up, bake, refinement included;
+# the BRDF LUT too, since each run starts from an empty cache).
 #   render_cli_bench.sh HELIOGRAPH [RUNS] [EXTRA FLAGS...]
 set -eu
 heliograph=$1
@@ -38,9 +39,12 @@ f.write('        def Shader "PBR"\n        {\n            uniform token info:id 
 f.write('            color3f inputs:diffuseColor = (1, 0.766, 0.336)\n            float inputs:metallic = 1\n')
 f.write('            float inputs:roughness = 0.3\n            token outputs:surface\n        }\n    }\n}\n')
 PY
+# Each run gets an empty cache of its own: `render` keeps what it makes (the import, the bake,
+# the frames) in the artifact cache, and a second run of the same command would only copy.
 for r in $(seq "$runs"); do
-    rm -rf "$tmp/out"
+    rm -rf "$tmp/out" "$tmp/cache"
     /usr/bin/time -f "run $r: %e s wall, %M KB peak RSS" "$heliograph" render "$tmp/torus.usda" --frames 36 \
-        --size 1024x1024 --msaa 4 --complexity veryhigh --sky "sun=35,120" -o "$tmp/out" "$@" >/dev/null
+        --size 1024x1024 --msaa 4 --complexity veryhigh --sky "sun=35,120" -o "$tmp/out" --cache "$tmp/cache" \
+        "$@" >/dev/null
 done
 ls "$tmp/out" | head -3

@@ -38,7 +38,8 @@ for delay in 0.3 0.7 1.1 1.6; do
   sleep $delay
   kill -9 $p 2>/dev/null || true
   wait $p 2>/dev/null || true
-  "$heliograph" cache verify --cache "$tmp/k" > /dev/null
+  # A run killed before it made the cache leaves nothing to verify (cache refuses a missing one).
+  [ ! -d "$tmp/k" ] || "$heliograph" cache verify --cache "$tmp/k" > /dev/null
 done
 "$heliograph" run "$src/examples/showroom" --out "$tmp/o3" --cache "$tmp/k" $flags --frames 3 > /dev/null 2>&1
 "$heliograph" cache verify --cache "$tmp/k"

@@ -203,14 +203,16 @@ TEST(BadImage, ExistingOutputIsUntouched) {
     const fs::path dir = test::scratchDir();
     const fs::path out = dir / "out";
     fs::create_directories(out);
-    writeBytes(out / "environment.json", "{\"previous\": true}\n");
+    // An earlier bake's manifest (ours to replace), so the refusal is the image's.
+    const std::string previous = "{\"heliograph\": \"0\", \"kind\": \"environment\", \"previous\": true}\n";
+    writeBytes(out / "environment.json", previous);
     const fs::path image = bytesFile(dir, "trunc.hdr", hdrImage(128, 64).substr(0, 3000));
     RunResult r = runHeliograph({"bake", image.string(), "-o", out.string()});
     expectRefusal(r, image);
     std::vector<fs::path> left;
     for (const auto& e : fs::directory_iterator(out)) left.push_back(e.path().filename());
     ASSERT_EQ(left.size(), 1u);
-    EXPECT_EQ(readBytes(out / "environment.json"), "{\"previous\": true}\n");
+    EXPECT_EQ(readBytes(out / "environment.json"), previous);
     for (const auto& e : fs::directory_iterator(dir))
         EXPECT_TRUE(e.path() == out || e.path() == image) << "left behind: " << e.path();
 }

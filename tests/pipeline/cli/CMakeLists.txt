@@ -12,3 +12,11 @@ heliograph_test(heliograph_render_cli_tests
 target_compile_definitions(heliograph_render_cli_tests PRIVATE
   HELIOGRAPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   HELIOGRAPH_RENDER_CLI_CACHE="${CMAKE_CURRENT_BINARY_DIR}/render_cli_cache")
+
+# render and run agree: one set of defaults, one frame naming (issue 22); the command-line
+# contract, each reproduction of issue 20 (through the binary; ~2-4 min together on lavapipe).
+heliograph_test(heliograph_commands_tests
+  SOURCES commands_agree_test.cpp contract_test.cpp
+  LIBS heliograph_robustness_support heliograph_engine nlohmann_json::nlohmann_json
+  LABELS gpu)
+target_compile_definitions(heliograph_commands_tests PRIVATE HELIOGRAPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

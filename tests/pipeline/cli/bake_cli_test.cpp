@@ -177,7 +177,7 @@ TEST(DoctorCli, NamesTheDeviceAndTheDescriptorSetLimit) {
     EXPECT_GE(j["limits"]["maxBoundDescriptorSets"].get<int>(), 4);
     EXPECT_FALSE(j["chosen"]["name"].get<std::string>().empty());
     EXPECT_TRUE(j["formats"].contains("R16G16_SFLOAT"));
-    EXPECT_EQ(runHeliograph("doctor --device no-such-gpu").status, 1);
+    EXPECT_EQ(runHeliograph("doctor --device no-such-gpu").status, 2) << "a --device that matches nothing is bad input";
 }
 
 }  // namespace

@@ -81,7 +81,7 @@ std::string formatOf(const fs::path& path) {
     return in ? std::string(in->format_name()) : "";
 }
 
-std::string frameName(int i, const char* ext = "png") { return fmt::format("frame_{:04d}.{}", i, ext); }
+std::string frameName(int i, const char* ext = "png") { return fmt::format("frame.{:04d}.{}", i, ext); }
 
 // What is in `dir` (recursively: by relative path), sorted; to see nothing was added or left behind.
 std::vector<std::string> listing(const fs::path& dir, bool recursive = true) {
@@ -154,6 +154,7 @@ TEST(RenderCli, FramesAndContactSheetHaveTheRequestedSizeAndLayout) {
     EXPECT_NE(r.err.find("frame 5/5"), std::string::npos) << "no progress on stderr:\n" << r.err;
     std::vector<std::string> expected = {"contact_sheet.png"};
     for (int i = 1; i <= 5; ++i) expected.push_back(frameName(i));
+    expected.push_back("render.json");  // the manifest that makes the directory an output of ours
     EXPECT_EQ(listing(out), expected);
     EXPECT_EQ(listing(dir / "out", false), (std::vector<std::string>{"frames"}));  // no staging left beside it
     std::vector<Image> frames;
@@ -249,7 +250,7 @@ TEST(RenderCli, EnvironmentBackgroundAndLinearExrFrames) {
                           "--background", "env", "--exr", "--frames", "2", "--size", "64x48", "-o", out.string()});
     ASSERT_EQ(r.status, 0) << describe(r);
     EXPECT_EQ(listing(out), (std::vector<std::string>{"contact_sheet.png", frameName(1, "exr"), frameName(1),
-                                                      frameName(2, "exr"), frameName(2)}));
+                                                      frameName(2, "exr"), frameName(2), "render.json"}));
     for (int i = 1; i <= 2; ++i) {
         Image png = readImage(out / frameName(i));
         Image exr = readImage(out / frameName(i, "exr"));

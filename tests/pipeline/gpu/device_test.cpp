@@ -1,3 +1,4 @@
+#include "pipeline/core/error.h"
 #include "pipeline/gpu/device.h"
 
 #include <gtest/gtest.h>
@@ -32,7 +33,8 @@ TEST(Device, CreatesHeadlessOnWhatTheLoaderOffers) {
     EXPECT_NE(d->handle(), VK_NULL_HANDLE);
     EXPECT_GE(d->properties().limits.maxBoundDescriptorSets, 4u);
     EXPECT_GT(d->deviceLocalHeapBytes(), 0u);
-    EXPECT_THROW(Device::create({"no-such-device-name"}), std::invalid_argument);
+    // A --device that matches nothing is the user's mistake (exit 2), named as the option.
+    EXPECT_THROW(Device::create({"no-such-device-name"}), InputError);
 }
 
 }  // namespace

@@ -129,7 +129,7 @@ TEST_F(Fixture, ColdRunThenNoOpRunRunsNoStageAndCreatesNoDevice) {
     EXPECT_EQ(count(cold, "SkyLight", "ran"), 1);
     EXPECT_EQ(count(cold, "BrdfLut", "ran"), 1) << "one LUT shared by every environment";
     EXPECT_TRUE(cold["gpu_device_created"]);
-    for (const char* f : {"frames/frame_0000.png", "frames/frame_0001.png", "contact_sheet.png", "turntable.usda",
+    for (const char* f : {"frames/frame.0001.png", "frames/frame.0002.png", "contact_sheet.png", "turntable.usda",
                           "lighting.usda", "ibl/radiance.exr"})
         EXPECT_TRUE(fs::exists(options.out / "ball_a" / f)) << f;
     EXPECT_TRUE(fs::exists(options.out / "report.json"));
@@ -171,7 +171,6 @@ TEST_F(Fixture, ChangingAMeshReimportsOnlyThatSceneAndBakesNothing) {
     write(assets / "cages" / "cage.usda", cageLayer(0.8));
     json r = run();
     EXPECT_EQ(scenesRan(r, "Import"), (std::set<std::string>{"cube_a"}));
-    EXPECT_EQ(scenesRan(r, "Subdivide"), (std::set<std::string>{"cube_a"}));
     EXPECT_EQ(scenesRan(r, "RenderScene"), (std::set<std::string>{"cube_a"}));
     for (const char* bake : {"LoadEnvironment", "SkyLight", "BrdfLut"}) EXPECT_EQ(count(r, bake, "ran"), 0) << bake;
 }
@@ -183,10 +182,10 @@ TEST_F(Fixture, ChangingFramesOrSizeRerunsOnlyRenders) {
         else options.size = "24x24";
         json r = run();
         EXPECT_EQ(scenesRan(r, "RenderScene").size(), 4u);
-        for (const char* s : {"Import", "Subdivide", "LoadEnvironment", "SkyLight", "BrdfLut"})
+        for (const char* s : {"Import", "LoadEnvironment", "SkyLight", "BrdfLut"})
             EXPECT_EQ(count(r, s, "ran"), 0) << s;
     }
-    EXPECT_TRUE(fs::exists(options.out / "ball_a" / "frames" / "frame_0002.png"));
+    EXPECT_TRUE(fs::exists(options.out / "ball_a" / "frames" / "frame.0003.png"));
 }
 
 TEST_F(Fixture, TheBrdfLutIsBakedOncePerParametersAndReusedAcrossRuns) {
@@ -208,7 +207,7 @@ TEST_F(Fixture, ADamagedCacheEntryIsReportedAndRebuiltNeverUsed) {
     for (const auto& st : first["stages"]) {
         if (st["stage"] != "RenderScene") continue;
         std::string key = st["key"];
-        fs::path f = options.cache / "objects" / key.substr(0, 2) / key / "frames" / "frame_0000.png";
+        fs::path f = options.cache / "objects" / key.substr(0, 2) / key / "frames" / "frame.0001.png";
         std::fstream io(f, std::ios::in | std::ios::out | std::ios::binary);
         io.seekp(40);
         io.put('\x5a');

@@ -1,7 +1,6 @@
 // The split-sum LUT against ibl-methods.md's fp64 Gauss-Legendre table (height-correlated Smith,
 // Schlick Fresnel, alpha = r^2) and against its closed forms.
 #include "stages/bake/brdf_reference.h"
-#include "stages/bake/lut_cache.h"
 #include "tests/support/gpu_fixture.h"
 #include "tests/support/test_paths.h"
 
@@ -133,36 +132,6 @@ TEST_F(BrdfLut, EveryTexelOfEveryLutIsFinite) {
                            << c.size << " samples " << c.samples;
         EXPECT_EQ(outside, bad) << "values outside [0, 1], size " << c.size << " samples " << c.samples;
     }
-}
-
-TEST_F(BrdfLut, IsBakedOnceAndReusedFromTheCache) {
-    auto cache = scratchDir();
-    bake::BakeSettings s = bake::BakeSettings::seed();
-    s.lutSize = 64;
-    s.lutSamples = 128;
-    bake::LutLookup first = bake::loadOrBakeLut(baker(), s, cache);
-    EXPECT_FALSE(first.fromCache);
-    bake::LutLookup second = bake::loadOrBakeLut(baker(), s, cache);
-    EXPECT_TRUE(second.fromCache);
-    EXPECT_EQ(first.key, second.key);
-    bake::HostTexture a = baker().readback(*first.lut), b = baker().readback(*second.lut);
-    EXPECT_EQ(a.levels[0], b.levels[0]);
-    // Other parameters are another key.
-    s.lutSamples = 256;
-    EXPECT_NE(bake::lutKey(s), first.key);
-    // A corrupted entry is detected and rebuilt, never used.
-    s.lutSamples = 128;
-    {
-        std::FILE* f = std::fopen(first.file.c_str(), "r+b");
-        ASSERT_NE(f, nullptr);
-        std::fseek(f, -7, SEEK_END);
-        std::fputc(0x5a, f);
-        std::fclose(f);
-    }
-    bake::LutLookup third = bake::loadOrBakeLut(baker(), s, cache);
-    EXPECT_FALSE(third.fromCache);
-    EXPECT_EQ(baker().readback(*third.lut).levels[0], a.levels[0]);
-    EXPECT_TRUE(bake::loadOrBakeLut(baker(), s, cache).fromCache);
 }
 
 }  // namespace

@@ -21,7 +21,6 @@
 #include "formats/image/image_writers.h"
 #include "pipeline/core/background_tasks.h"
 #include "stages/bake/baker.h"
-#include "stages/bake/lut_cache.h"
 #include "stages/render/turntable.h"
 #include "tests/stages/render/test_scenes.h"
 
@@ -84,8 +83,7 @@ int main(int argc, char** argv) {
     if (env) {
         bake::Baker baker(device, pool);
         bake::BakeSettings bs;
-        auto lut = bake::loadOrBakeLut(baker, bs, bake::defaultCacheDir());
-        environment = baker.bakeSky(bake::SkyParams{}, bs, lut.lut).environment;
+        environment = baker.bakeSky(bake::SkyParams{}, bs, baker.bakeBrdfLut(bs, nullptr)).environment;
     }
     const double bakeMs = msSince(t);
     t = Clock::now();
