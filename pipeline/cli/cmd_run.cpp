@@ -15,6 +15,7 @@ struct TurntableArgs {
     std::string env, cache, complexity, size;
     int jobs = 1;
     std::optional<std::uint32_t> frames, cubeSize, startFrame;
+    std::vector<std::string> only;
     bool prune = false;
     bool json = false;
     GpuOptions gpu;
@@ -35,6 +36,10 @@ void addTurntableOptions(CLI::App& cmd, TurntableArgs& a) {
     cmd.add_option("--size", a.size, "frame size WIDTHxHEIGHT (default from heliograph.json, else 512x512)");
     cmd.add_option("--complexity", a.complexity, "subdivision: low | medium | high | veryhigh (usdrecord's levels)");
     cmd.add_option("--cube-size", a.cubeSize, "environment cube face size (power of two; default: the source height / 2)");
+    cmd.add_option("--only", a.only,
+                   "only these scenes (stems as in OUT/<stem>, paths relative to DIR, or file names; comma-separated "
+                   "or repeated), planned as a run of them alone; OUT's report.json and index.html are left as they are")
+        ->delimiter(',');
     cmd.add_flag("--prune", a.prune,
                  "remove the outputs in OUT of scenes that are no longer in DIR (default: keep and list them)");
     cmd.add_flag("--json", a.json, "print the report (report.json) to stdout");
@@ -50,6 +55,7 @@ turntable::TurntableOptions turntableOptions(const TurntableArgs& a, bool plan, 
     o.jobs = a.jobs;
     o.frames = a.frames;
     o.prune = a.prune;
+    o.only = a.only;
     o.startFrame = a.startFrame;
     if (!a.size.empty()) o.size = a.size;
     if (!a.complexity.empty()) o.complexity = a.complexity;

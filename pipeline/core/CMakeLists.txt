@@ -1,4 +1,5 @@
-add_library(heliograph_core STATIC error.cpp atomic_file.cpp hash.cpp background_tasks.cpp version.cpp module_loader.cpp)
+add_library(heliograph_core STATIC error.cpp atomic_file.cpp hash.cpp background_tasks.cpp version.cpp module_loader.cpp
+            edit_distance.cpp)
 target_include_directories(heliograph_core PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(heliograph_core PUBLIC fmt::fmt TBB::tbb ${CMAKE_DL_LIBS} PRIVATE PkgConfig::XXHASH)
 # version.h: every output names the version CMake knows, never a literal; on version.cpp alone,

@@ -2,6 +2,7 @@
 // and range, each refusal naming the file, the line:column of the key and the key.
 #include "pipeline/turntable/turntable_config.h"
 
+#include "pipeline/core/edit_distance.h"
 #include "pipeline/core/error.h"
 #include "stages/bake/sky_params.h"
 #include "stages/subdivide/refine.h"
@@ -47,21 +48,6 @@ struct Reader {
         throw InputError(at(key.substr(key.rfind('.') + 1)), "\"" + key + "\": " + message);
     }
 };
-
-std::size_t editDistance(const std::string& a, const std::string& b) {
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        std::size_t diag = row[0];
-        row[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            std::size_t up = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] != b[j - 1])});
-            diag = up;
-        }
-    }
-    return row[b.size()];
-}
 
 using Handler = std::function<void(const json&, const std::string& key)>;
 using Section = std::map<std::string, Handler>;

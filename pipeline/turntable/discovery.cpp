@@ -1,5 +1,6 @@
 #include "pipeline/turntable/discovery.h"
 
+#include "pipeline/core/edit_distance.h"
 #include "pipeline/core/error.h"
 #include "pipeline/turntable/asset_scan.h"
 #include "stages/publish/output_dir.h"
@@ -216,6 +217,34 @@ Discovery discoverScenes(const fs::path& dirIn, engine::FileIndex& index, const 
         s.missing = std::move(closure.missing);
         out.scenes.push_back(std::move(s));
     }
+    return out;
+}
+
+std::vector<DiscoveredScene> selectScenes(const Discovery& found, const std::vector<std::string>& names,
+                                          const fs::path& dirIn) {
+    const fs::path dir = fs::absolute(dirIn).lexically_normal();
+    auto relative = [&](const fs::path& p) { return p.lexically_relative(dir).generic_string(); };
+    std::set<std::string> wanted;
+    for (const auto& name : names) {
+        auto matches = [&](const fs::path& p, const std::string& stem) {
+            return name == stem || name == relative(p) || name == p.filename().string();
+        };
+        bool known = false;
+        for (const auto& s : found.scenes)
+            if (matches(s.path, s.stem)) known = true, wanted.insert(s.stem);
+        if (known) continue;
+        for (const auto& o : found.others)
+            if (matches(o.path, "")) throw InputError("--only", "'" + name + "' is not a scene: " + o.reason);
+        std::vector<std::string> stems;
+        for (const auto& s : found.scenes) stems.push_back(s.stem);
+        const std::string hint = nearestName(name, stems);
+        throw InputError("--only", "no scene '" + name + "' in " + dirIn.string() +
+                                       (hint.empty() ? std::string(" (plan lists its scenes)")
+                                                     : " (did you mean '" + hint + "'?)"));
+    }
+    std::vector<DiscoveredScene> out;
+    for (const auto& s : found.scenes)
+        if (wanted.count(s.stem)) out.push_back(s);
     return out;
 }
 

@@ -40,6 +40,12 @@ bool isSceneExtension(const std::filesystem::path& p);
 Discovery discoverScenes(const std::filesystem::path& dir, engine::FileIndex& index,
                          const std::filesystem::path& skip = {});
 
+// The scenes `names` name (run --only), in discovery order: each name is a scene's stem (its
+// OUT/<stem>/), its path relative to `dir`, or its file name. InputError("--only") for a name that
+// names no scene, with the nearest stem or the reason the file is not a scene.
+std::vector<DiscoveredScene> selectScenes(const Discovery& found, const std::vector<std::string>& names,
+                                          const std::filesystem::path& dir);
+
 // One scene file's layer closure (the scene itself first among them), by the same light scan:
 // (path relative to the scene's directory, absolute path) of every layer it composes,
 // transitively, and the referenced layers that do not exist.

@@ -2,6 +2,7 @@
 #include "pipeline/turntable/turntable_run.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 namespace heliograph::turntable {
 using nlohmann::json;
@@ -27,7 +28,9 @@ std::string staleText(const json& r) {
 
 std::string formatPlan(const json& r) {
     std::string out;
-    out += fmt::format("scenes in {} ({}):\n", r.value("dir", ""), r["scenes"].size());
+    std::string only;
+    if (r.contains("only")) only = fmt::format(", --only {}", fmt::join(r["only"].get<std::vector<std::string>>(), ","));
+    out += fmt::format("scenes in {} ({}{}):\n", r.value("dir", ""), r["scenes"].size(), only);
     for (const auto& s : r["scenes"]) {
         out += fmt::format("  {:<20} {}", s.value("stem", ""), s.value("file", ""));
         if (s.contains("environment")) {

@@ -28,6 +28,8 @@ namespace {
 
 // In OUT: held while a run writes it.
 constexpr const char* kOutLockFile = ".heliograph-run.lock";
+// In OUT: one lock per scene an --only run writes.
+constexpr const char* kSceneLocksDir = ".heliograph-locks";
 
 struct SceneWork {
     DiscoveredScene found;
@@ -71,10 +73,10 @@ TurntableConfig runConfig(const TurntableOptions& o) {
 
 // Phase 1: every scene's Import node, and its facts: from the cache's summary when it holds
 // one, else imported (CPU, in parallel).
-std::vector<SceneWork> importScenes(const Discovery& found, engine::Graph& graph, engine::Executor& ex,
-                                    engine::FileIndex& index, int jobs) {
+std::vector<SceneWork> importScenes(const std::vector<DiscoveredScene>& scenes, engine::Graph& graph,
+                                    engine::Executor& ex, engine::FileIndex& index, int jobs) {
     std::vector<SceneWork> work;
-    for (const auto& s : found.scenes) {
+    for (const auto& s : scenes) {
         SceneWork w;
         w.found = s;
         w.input.path = s.path;
@@ -146,10 +148,10 @@ NodeId addPublish(engine::Graph& graph, const SceneWork& w, const SceneNodes& n,
 
 // OUT/<stem>/ directories published for scenes that are no longer in DIR: listed, and removed
 // with --prune (only what holds nothing but its publish.json's files: ours to remove).
-json staleOutputs(const TurntableOptions& o, const std::vector<SceneWork>& work) {
+json staleOutputs(const TurntableOptions& o, const Discovery& found) {
     json stale = json::array();
     std::set<std::string> current;
-    for (const auto& w : work) current.insert(w.found.stem);
+    for (const auto& s : found.scenes) current.insert(s.stem);
     std::error_code ec;
     if (!fs::is_directory(o.out, ec)) return stale;
     for (const auto& e : fs::directory_iterator(o.out, ec)) {
@@ -222,26 +224,41 @@ json notScenesReport(const Discovery& found, const std::vector<SceneWork>& work,
     return notScenes;
 }
 
+// Two runs into one OUT would mix their frames and reports: a run of every scene holds OUT
+// alone; --only runs share it, each holding the scenes it writes. A second writer is refused.
+std::vector<engine::FileLock> lockOut(const TurntableOptions& o, const std::vector<DiscoveredScene>& scenes) {
+    using Mode = engine::FileLock::Mode;
+    std::vector<engine::FileLock> locks;
+    auto take = [&](const fs::path& file, Mode mode, const std::string& what) {
+        locks.push_back(engine::FileLock::tryAcquire(file, mode));
+        if (!locks.back().locked())
+            throw InputError("--out", what + " is being written by another heliograph run: wait for it, or choose "
+                                             "another --out");
+    };
+    fs::create_directories(o.out);
+    take(o.out / kOutLockFile, o.only.empty() ? Mode::Exclusive : Mode::Shared, o.out.string());
+    if (!o.only.empty())
+        for (const auto& s : scenes)
+            take(o.out / kSceneLocksDir / (s.stem + ".lock"), Mode::Exclusive, (o.out / s.stem).string());
+    return locks;
+}
+
 }  // namespace
 
 TurntableResult runTurntables(const TurntableOptions& o) {
     const auto wallStart = std::chrono::steady_clock::now();
     const TurntableConfig config = runConfig(o);
     publish::checkCreatable(o.out, "--out");
-    engine::FileLock outLock;
-    if (!o.plan) {
-        // Two runs into one OUT would mix their frames and reports: the second is refused.
-        fs::create_directories(o.out);
-        outLock = engine::FileLock::tryAcquire(o.out / kOutLockFile, engine::FileLock::Mode::Exclusive);
-        if (!outLock.locked())
-            throw InputError("--out", o.out.string() + " is being written by another heliograph run: wait for it, or "
-                                                       "choose another --out");
-    }
     const fs::path cacheDir = o.cache.empty() ? engine::defaultCacheDir() : o.cache;
     engine::ArtifactCache cache(cacheDir);
-    if (!o.plan) cache.cleanStaleTemps();
     engine::FileIndex index(cacheDir / "file-index.json");
     const Discovery found = discoverScenes(o.dir, index, o.out);
+    const std::vector<DiscoveredScene> selected = o.only.empty() ? found.scenes : selectScenes(found, o.only, o.dir);
+    std::vector<engine::FileLock> outLocks;
+    if (!o.plan) {
+        outLocks = lockOut(o, selected);
+        cache.cleanStaleTemps();
+    }
 
     engine::Graph graph;
     engine::GpuContext gpu(o.device);
@@ -251,7 +268,7 @@ TurntableResult runTurntables(const TurntableOptions& o) {
     eo.progress = o.progress;
     engine::Executor ex(graph, cache, gpu, eo);
 
-    std::vector<SceneWork> work = importScenes(found, graph, ex, index, eo.jobs);
+    std::vector<SceneWork> work = importScenes(selected, graph, ex, index, eo.jobs);
     std::map<std::string, bool> irradianceRead = resolveEnvironments(work, o, config, index);
     // Phase 2b: the rest of each scene's graph.
     std::vector<NodeId> sinks;
@@ -289,7 +306,7 @@ TurntableResult runTurntables(const TurntableOptions& o) {
         {"scenes", scenes},
         {"not_scenes", notScenesReport(found, work, o.dir)},
         {"stages", stages},
-        {"stale", staleOutputs(o, work)},
+        {"stale", staleOutputs(o, found)},
         {"summary", {{"scenes", work.size()}, {"scenes_ok", sc.ok}, {"scenes_failed", sc.failed},
                      {"ran", counts["ran"]}, {"cached", counts["cached"]}, {"left_out", counts["left-out"]},
                      {"failed", counts["failed"]}}},
@@ -299,10 +316,14 @@ TurntableResult runTurntables(const TurntableOptions& o) {
     };
     if (gpu.created()) report["device"] = gpu.device()->info().name;
     report["wall_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+    if (!o.only.empty()) report["only"] = o.only;
     if (!o.plan) {
         index.save();
-        publish::writeRunReport(o.out, report);
-        publish::writeIndexHtml(o.out, report);
+        // OUT's report and index describe every scene: a run of some of them leaves them be.
+        if (o.only.empty()) {
+            publish::writeRunReport(o.out, report);
+            publish::writeIndexHtml(o.out, report);
+        }
     }
     TurntableResult result;
     result.report = std::move(report);

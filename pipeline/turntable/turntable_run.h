@@ -13,6 +13,11 @@
 // that are no longer in DIR are stale: kept and listed (report.json "stale", index.html, plan),
 // removed by --prune.
 //
+// --only SCENE[,SCENE...] restricts a run (or plan) to the named scenes, planned as a run of
+// those scenes alone. Such runs share OUT with each other, each locking the scenes it writes
+// (one scene written by two at once is refused); they publish OUT/<scene>/ but leave OUT's
+// report.json and index.html, which describe every scene, to a run of the whole directory.
+//
 // Exit status: 0 when every scene published; 2 when some failed and every failure was bad input
 // (InputError: a broken file, a missing texture); 1 when any failure was internal.
 #pragma once
@@ -25,6 +30,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace heliograph::turntable {
 
@@ -39,6 +45,7 @@ struct TurntableOptions {
     std::optional<std::string> size;  // "WxH"
     std::optional<std::string> complexity;
     std::optional<std::uint32_t> cubeSize;
+    std::vector<std::string> only;  // --only: stems, paths relative to dir or file names; empty: every scene
     bool prune = false;  // remove the stale outputs (of scenes no longer in DIR) from OUT
     bool plan = false;  // predict only: import what must be imported to decide, write nothing
     gpu::DeviceOptions device;

@@ -302,5 +302,48 @@ TEST_F(Contract, ACommentOrARenameRerendersNothing) {
     }
 }
 
+// run --only: the named scenes alone, planned the same way; unknown names are one line, exit 2;
+// --only runs share OUT (each locking its scenes) and leave OUT's report and index to a full run.
+TEST_F(Contract, RunOnlyTheNamedScenes) {
+    write(dir / "sub" / "cube.usda", sphere());
+    const fs::path out = root / "out";
+    RunResult r = run(out, {"--only", "ball"});
+    ASSERT_EQ(r.status, 0) << describe(r);
+    json report = json::parse(r.out);
+    ASSERT_EQ(report["scenes"].size(), 1u) << report.dump(1);
+    EXPECT_EQ(report["scenes"][0]["stem"], "ball");
+    EXPECT_EQ(report["only"], json::array({"ball"}));
+    EXPECT_TRUE(fs::exists(out / "ball" / "frames" / "frame.0001.png"));
+    EXPECT_FALSE(fs::exists(out / "cube"));
+    EXPECT_FALSE(fs::exists(out / "report.json")) << "OUT's report describes every scene";
+    EXPECT_FALSE(fs::exists(out / "index.html"));
+    // By path relative to DIR, while another --only run holds OUT (shared): ball is not stale.
+    {
+        auto other = engine::FileLock::acquire(out / ".heliograph-run.lock", engine::FileLock::Mode::Shared);
+        RunResult cube = run(out, {"--only", "sub/cube.usda"});
+        ASSERT_EQ(cube.status, 0) << describe(cube);
+        EXPECT_TRUE(json::parse(cube.out)["stale"].empty()) << cube.out;
+        expectRefusal(run(out), "another heliograph run");
+    }
+    EXPECT_TRUE(fs::exists(out / "cube" / "turntable.usda"));
+    {
+        auto writing = engine::FileLock::acquire(out / ".heliograph-locks" / "ball.lock", engine::FileLock::Mode::Exclusive);
+        expectRefusal(run(out, {"--only", "cube,ball"}), "ball is being written by another heliograph run");
+    }
+    // The planner is the same: plan --only lists the one scene, and a full run then has nothing to render.
+    RunResult plan = heliograph({"plan", dir.string(), "--out", out.string(), "--cache", cache, "--only", "cube"});
+    ASSERT_EQ(plan.status, 0) << describe(plan);
+    EXPECT_NE(plan.out.find("scenes in " + dir.string() + " (1, --only cube)"), std::string::npos) << plan.out;
+    RunResult all = run(out);
+    ASSERT_EQ(all.status, 0) << describe(all);
+    for (const auto& st : json::parse(all.out)["stages"]) EXPECT_NE(st["status"], "ran") << st.dump();
+    EXPECT_TRUE(fs::exists(out / "report.json"));
+    // Names that name no scene.
+    expectRefusal(run(out, {"--only", "bal"}), "no scene 'bal' in " + dir.string() + " (did you mean 'ball'?)");
+    expectRefusal(run(out, {"--only", "ball,nothing_like_it"}), "no scene 'nothing_like_it'");
+    expectRefusal(heliograph({"plan", dir.string(), "--out", out.string(), "--cache", cache, "--only", "bal"}),
+                  "--only");
+}
+
 }  // namespace
 }  // namespace heliograph::test

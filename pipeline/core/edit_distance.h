@@ -1,0 +1,16 @@
+// Levenshtein distance, for the "did you mean" of a name nobody knows (a heliograph.json key,
+// a scene named by run --only).
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace heliograph {
+
+std::size_t editDistance(const std::string& a, const std::string& b);
+
+// The name in `known` nearest to `name` within `maxDistance` edits ("" when none is).
+std::string nearestName(const std::string& name, const std::vector<std::string>& known, std::size_t maxDistance = 2);
+
+}  // namespace heliograph
