@@ -147,11 +147,19 @@ over "World"
 TEST(RenderCli, FramesAndContactSheetHaveTheRequestedSizeAndLayout) {
     const fs::path dir = scratchDir();
     const fs::path out = dir / "out" / "frames";  // the parent does not exist yet
-    RunResult r = render({(kShowroom / "creased_cube.usda").string(), "--frames", "5", "--size", "96x64", "--msaa", "1",
-                          "--complexity", "low", "-o", out.string()});
+    // A cache of its own (constant ambient: nothing to bake), so the frames are rendered here and
+    // their progress shown, however often the test runs.
+    const std::vector<std::string> args = {"render", (kShowroom / "creased_cube.usda").string(), "--frames", "5",
+                                           "--size", "96x64", "--msaa", "1", "--complexity", "low", "-o", out.string(),
+                                           "--cache", (dir / "cache").string()};
+    RunResult r = robustness::runHeliograph(args, std::chrono::seconds(180));
     ASSERT_EQ(r.status, 0) << describe(r);
     EXPECT_NE(r.out.find("rendered 5 frames"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("from the cache"), std::string::npos) << r.out;
     EXPECT_NE(r.err.find("frame 5/5"), std::string::npos) << "no progress on stderr:\n" << r.err;
+    RunResult again = robustness::runHeliograph(args, std::chrono::seconds(180));
+    ASSERT_EQ(again.status, 0) << describe(again);
+    EXPECT_NE(again.out.find("(from the cache)"), std::string::npos) << "the same render twice:\n" << again.out;
     std::vector<std::string> expected = {"contact_sheet.png"};
     for (int i = 1; i <= 5; ++i) expected.push_back(frameName(i));
     expected.push_back("render.json");  // the manifest that makes the directory an output of ours
