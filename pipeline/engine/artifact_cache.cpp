@@ -44,10 +44,23 @@ bool validKey(const std::string& key) {
            });
 }
 
+// This host's name as a temp name may carry it: no dots (the name's field separator), no slashes.
+std::string hostTag() {
+    char name[256] = {};
+    if (::gethostname(name, sizeof name - 1) != 0 || !name[0]) return "localhost";
+    std::string h = name;
+    for (char& c : h)
+        if (c == '.' || c == '/' || c == '@') c = '-';
+    return h;
+}
+
+// <pid>@<host>.<n>.<rand>: a temp directory says which process on which host writes it, so that
+// a process on another host sharing the cache never judges it by a pid that is not its own.
 std::string uniqueSuffix() {
     static std::atomic<std::uint64_t> counter{0};
+    static const std::string host = hostTag();
     std::random_device rd;
-    return fmt::format("{}.{}.{:08x}", ::getpid(), counter++, rd());
+    return fmt::format("{}@{}.{}.{:08x}", ::getpid(), host, counter++, rd());
 }
 
 void touch(const fs::path& p) {
@@ -295,9 +308,14 @@ std::vector<CacheEntryInfo> ArtifactCache::gc(std::uint64_t maxBytes) const {
 }
 
 void ArtifactCache::cleanStaleTemps() const {
+    // A writer on this host is alive while its pid is; one on another host (a shared cache) cannot
+    // be asked, so its temp directory is left until it is older than any build runs (a host that
+    // died mid-write). Nothing in tmp/ is ever read as an entry either way.
+    constexpr auto kOtherHostAge = std::chrono::hours(24);
+    static const std::string host = hostTag();
     std::error_code ec;
     for (const auto& e : fs::directory_iterator(root_ / "tmp", ec)) {
-        // Names are <key>.<pid>.<n>.<rand> or <key>.old|corrupt.<pid>...: find the pid field.
+        // Names are <key>.<pid>[@<host>].<n>.<rand> or <key>.old|corrupt.<pid>[@<host>]...
         std::string name = e.path().filename().string();
         std::vector<std::string> parts;
         std::size_t start = 0;
@@ -306,7 +324,15 @@ void ArtifactCache::cleanStaleTemps() const {
         parts.push_back(name.substr(start));
         std::size_t pidField = (parts.size() > 1 && (parts[1] == "old" || parts[1] == "corrupt")) ? 2 : 1;
         if (parts.size() <= pidField) continue;
-        long pid = std::strtol(parts[pidField].c_str(), nullptr, 10);
+        const std::string& owner = parts[pidField];
+        const std::size_t at = owner.find('@');
+        if (at != std::string::npos && owner.substr(at + 1) != host) {
+            std::error_code tec;
+            auto written = fs::last_write_time(e.path(), tec);
+            if (!tec && fs::file_time_type::clock::now() - written > kOtherHostAge) fs::remove_all(e.path(), ec);
+            continue;
+        }
+        long pid = std::strtol(owner.c_str(), nullptr, 10);
         if (pid <= 0) continue;
         if (pid == ::getpid()) continue;
         if (::kill(pid_t(pid), 0) == 0 || errno == EPERM) continue;  // its writer is alive

@@ -13,6 +13,7 @@
 #include <atomic>
 #include <fstream>
 #include <thread>
+#include <unistd.h>
 
 namespace heliograph::engine {
 namespace {
@@ -260,6 +261,33 @@ TEST_F(Fixture, StaleTempDirectoriesOfDeadProcessesAreRemoved) {
     fs::create_directories(cache.root() / "tmp" / "abcd1234.999999999.0.1");
     cache.cleanStaleTemps();
     EXPECT_FALSE(fs::exists(cache.root() / "tmp" / "abcd1234.999999999.0.1"));
+}
+
+// A shared cache: a pid from another host says nothing here. Its temp directory stays while it
+// may still be written, and goes once it is older than a day (that host died mid-write).
+TEST_F(Fixture, TempDirectoriesOfOtherHostsAreJudgedByAgeNotPid) {
+    char name[256] = {};
+    ASSERT_EQ(::gethostname(name, sizeof name - 1), 0);
+    std::string host = name;
+    for (char& c : host)
+        if (c == '.' || c == '/' || c == '@') c = '-';
+    const fs::path tmp = cache.root() / "tmp";
+    const fs::path mineDead = tmp / ("abcd1234.999999999@" + host + ".0.1");
+    const fs::path otherFresh = tmp / "abcd1234.999999999@another-node.0.1";
+    const fs::path otherOld = tmp / "abcd1234.old.999999998@another-node.0.2";
+    for (const auto& p : {mineDead, otherFresh, otherOld}) fs::create_directories(p);
+    fs::last_write_time(otherOld, fs::file_time_type::clock::now() - std::chrono::hours(25));
+    cache.cleanStaleTemps();
+    EXPECT_FALSE(fs::exists(mineDead)) << "this host, dead pid";
+    EXPECT_TRUE(fs::exists(otherFresh)) << "another host's writer may be alive";
+    EXPECT_FALSE(fs::exists(otherOld)) << "another host's, a day old";
+}
+
+// Temp directories name the writer's pid and host: what the judgement above reads.
+TEST_F(Fixture, TempDirectoriesNameTheirPidAndHost) {
+    auto w = cache.create("00112233445566778899aabbccddeeff");
+    const std::string name = w->dir().filename().string();
+    EXPECT_NE(name.find("." + std::to_string(::getpid()) + "@"), std::string::npos) << name;
 }
 
 TEST_F(Fixture, FileIndexRehashesOnlyChangedStats) {
