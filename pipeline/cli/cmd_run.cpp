@@ -16,6 +16,7 @@ struct TurntableArgs {
     int jobs = 1;
     std::optional<std::uint32_t> frames, cubeSize, startFrame;
     std::vector<std::string> only;
+    bool planAll = false, bakesOnly = false;
     bool prune = false;
     bool json = false;
     GpuOptions gpu;
@@ -40,6 +41,11 @@ void addTurntableOptions(CLI::App& cmd, TurntableArgs& a) {
                    "only these scenes (stems as in OUT/<stem>, paths relative to DIR, or file names; comma-separated "
                    "or repeated), planned as a run of them alone; OUT's report.json and index.html are left as they are")
         ->delimiter(',');
+    cmd.add_flag("--plan-all", a.planAll,
+                 "with --only: plan every scene of DIR as a run of all of them does, run only the named ones (their "
+                 "cache keys are then the whole run's: what `submit`'s tasks run)");
+    cmd.add_flag("--bakes-only", a.bakesOnly,
+                 "build only the environment bakes and BRDF table of the scenes, publish nothing (`submit`'s bake job)");
     cmd.add_flag("--prune", a.prune,
                  "remove the outputs in OUT of scenes that are no longer in DIR (default: keep and list them)");
     cmd.add_flag("--json", a.json, "print the report (report.json) to stdout");
@@ -56,6 +62,8 @@ turntable::TurntableOptions turntableOptions(const TurntableArgs& a, bool plan, 
     o.frames = a.frames;
     o.prune = a.prune;
     o.only = a.only;
+    o.planAll = a.planAll;
+    o.bakesOnly = a.bakesOnly;
     o.startFrame = a.startFrame;
     if (!a.size.empty()) o.size = a.size;
     if (!a.complexity.empty()) o.complexity = a.complexity;

@@ -33,5 +33,6 @@ Command registerRender(CLI::App& app);
 Command registerRun(CLI::App& app);
 Command registerPlan(CLI::App& app);
 Command registerCache(CLI::App& app);
+Command registerSubmit(CLI::App& app);
 
 }  // namespace heliograph::cli

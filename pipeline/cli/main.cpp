@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
     add(&heliograph::cli::registerRun);
     add(&heliograph::cli::registerPlan);
     add(&heliograph::cli::registerCache);
+    add(&heliograph::cli::registerSubmit);
     // A first word that names no command: say so, and list them (CLI11 would only say that a
     // subcommand is required).
     bool known = false;

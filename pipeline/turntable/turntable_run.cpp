@@ -268,8 +268,13 @@ TurntableResult runTurntables(const TurntableOptions& o) {
     eo.progress = o.progress;
     engine::Executor ex(graph, cache, gpu, eo);
 
-    std::vector<SceneWork> work = importScenes(selected, graph, ex, index, eo.jobs);
+    std::vector<SceneWork> work = importScenes(o.planAll ? found.scenes : selected, graph, ex, index, eo.jobs);
     std::map<std::string, bool> irradianceRead = resolveEnvironments(work, o, config, index);
+    if (o.planAll && !o.only.empty()) {  // planned with every scene; only the selected run
+        std::set<std::string> keep;
+        for (const auto& s : selected) keep.insert(s.stem);
+        std::erase_if(work, [&](const SceneWork& w) { return !keep.count(w.found.stem); });
+    }
     // Phase 2b: the rest of each scene's graph.
     std::vector<NodeId> sinks;
     std::vector<LeftOut> leftOut;
@@ -278,6 +283,11 @@ TurntableResult runTurntables(const TurntableOptions& o) {
         graph.setOutputKey(w.import, w.facts->contentHash);
         SceneNodes n = addScene(graph, w.import, w.input, *w.facts, w.env, config, irradianceRead[w.env.identity()],
                                 index, leftOut);
+        if (o.bakesOnly) {  // the scene's outcome is its bake's (Import's when it has no environment)
+            w.publish = n.environment ? n.environment->bake : w.import;
+            if (n.environment) sinks.insert(sinks.end(), {n.environment->bake, n.environment->lut});
+            continue;
+        }
         w.publish = addPublish(graph, w, n, o, config, index);
         sinks.push_back(w.publish);
     }

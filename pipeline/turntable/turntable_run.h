@@ -48,6 +48,13 @@ struct TurntableOptions {
     std::vector<std::string> only;  // --only: stems, paths relative to dir or file names; empty: every scene
     bool prune = false;  // remove the stale outputs (of scenes no longer in DIR) from OUT
     bool plan = false;  // predict only: import what must be imported to decide, write nothing
+    // --plan-all: plan every scene of dir, as a run of all of them does, and run and report only
+    // the --only ones: their keys are the whole run's (a bake's settings depend on every scene it
+    // lights: the irradiance pass is left out only when none of them reads it). Farm tasks.
+    bool planAll = false;
+    // --bakes-only: build only the selected scenes' environment bakes and BRDF table, publish
+    // nothing (a farm's bake task).
+    bool bakesOnly = false;
     gpu::DeviceOptions device;
     engine::Progress* progress = nullptr;
 };

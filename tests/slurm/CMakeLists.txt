@@ -15,3 +15,10 @@ function(heliograph_slurm_test name)
 endfunction()
 
 heliograph_slurm_test(slurm.smoke ${CMAKE_CURRENT_SOURCE_DIR}/smoke_test.sh ${HELIOGRAPH_SLURM_DIR})
+heliograph_slurm_test(slurm.submit ${CMAKE_CURRENT_SOURCE_DIR}/submit_test.sh ${HELIOGRAPH_SLURM_DIR}
+                      $<TARGET_FILE:heliograph> ${CMAKE_SOURCE_DIR})
+
+# Without the cluster: --dry-run's scripts and the usage mistakes.
+add_test(NAME slurm.submit_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/submit_cli_test.sh $<TARGET_FILE:heliograph>
+                                       ${CMAKE_SOURCE_DIR})
+set_tests_properties(slurm.submit_cli PROPERTIES LABELS slurm TIMEOUT 300 ENVIRONMENT "XDG_RUNTIME_DIR=/tmp")
