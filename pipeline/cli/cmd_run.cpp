@@ -48,7 +48,7 @@ void addTurntableOptions(CLI::App& cmd, TurntableArgs& a) {
                  "build only the environment bakes and BRDF table of the scenes, publish nothing (`submit`'s bake job)");
     cmd.add_flag("--prune", a.prune,
                  "remove the outputs in OUT of scenes that are no longer in DIR (default: keep and list them)");
-    cmd.add_flag("--json", a.json, "print the report (report.json) to stdout");
+    cmd.add_flag("--json", a.json, "print the report (report.json) to stdout, and progress as JSON lines on stderr");
     addGpuOptions(cmd, a.gpu);
 }
 
@@ -80,7 +80,8 @@ Command registerRun(CLI::App& app) {
     auto a = std::make_shared<TurntableArgs>();
     addTurntableOptions(*cmd, *a);
     return [a]() {
-        engine::Progress progress(stderr);
+        // Live on a terminal, JSON lines with --json, quiet when stdout is a file or a pipe.
+        engine::Progress progress(stderr, engine::Progress::modeFor(a->json));
         auto result = turntable::runTurntables(turntableOptions(*a, false, &progress));
         if (a->json) std::cout << result.report.dump(2) << "\n";
         else std::cout << turntable::formatSummary(result.report);
