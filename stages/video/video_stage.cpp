@@ -27,8 +27,6 @@ using nlohmann::json;
 
 namespace {
 
-std::string frameName(std::uint32_t i) { return fmt::format("frames/frame_{:04d}.png", i); }
-
 std::vector<std::uint8_t> readAll(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
     return {std::istreambuf_iterator<char>(in), {}};
@@ -107,7 +105,7 @@ Value EncodeVideoStage::run(const engine::Inputs& in, engine::StageContext&) con
     v.file = video::fileName(format_);
     try {
         v.info = encodePngSequence(scratch / v.file, format_, fps_, count,
-                                   [&](std::uint32_t i) { return render.read(frameName(i)); });
+                                   [&](std::uint32_t i) { return render.read(info["frames"][i]["file"].get<std::string>()); });
         v.bytes = readAll(scratch / v.file);
     } catch (const std::exception&) {
         fs::remove_all(scratch);
