@@ -51,6 +51,12 @@ std::vector<float> rgbaOf(const image::FloatImage& img) {
 
 }  // namespace
 
+bool declaresColourSpace(const scene::Scene& scene) {
+    bool any = false;
+    forEachTexture(const_cast<scene::Scene&>(scene), [&](scene::TextureRef&) { any = true; });
+    return any;
+}
+
 bool needsConversion(const scene::Scene& scene) {
     bool any = false;
     forEachTexture(const_cast<scene::Scene&>(scene), [&](scene::TextureRef& t) {

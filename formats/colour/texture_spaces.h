@@ -14,7 +14,9 @@
 
 namespace heliograph::colour {
 
-// Whether some texture declares a colour space that needs OpenColorIO.
+// Whether some texture declares a colour space at all (resolveTextureSpaces has work), and
+// whether one of them needs OpenColorIO.
+bool declaresColourSpace(const scene::Scene& scene);
 bool needsConversion(const scene::Scene& scene);
 
 struct TextureSpaceReport {

@@ -9,3 +9,8 @@ target_link_libraries(heliograph_card_views PUBLIC heliograph_scene glm::glm PRI
 add_library(heliograph_thumbnails STATIC thumbnail_render.cpp)
 target_include_directories(heliograph_thumbnails PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(heliograph_thumbnails PUBLIC heliograph_card_views heliograph_render heliograph_scene)
+
+add_library(heliograph_thumbnails_stage STATIC thumbnail_stage.cpp)
+target_include_directories(heliograph_thumbnails_stage PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(heliograph_thumbnails_stage PUBLIC heliograph_engine heliograph_render_stage heliograph_colour
+                      PRIVATE heliograph_thumbnails heliograph_image)
