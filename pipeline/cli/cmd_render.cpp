@@ -39,6 +39,9 @@ struct RenderArgs {
     std::vector<std::string> variants;          // USD --variant SET=NAME
     std::vector<std::string> variantFallbacks;  // USD --variant-fallback SET=NAME[,NAME...]
     std::string sessionLayer;                   // USD --session-layer FILE
+    std::string video, ocio, display, view;     // --video, --ocio, --display, --view
+    double fps = 0;
+    bool thumbnails = false;
     std::uint32_t frames = 36;
     std::uint32_t msaa = 4;
     float exposure = 0.0f;
@@ -78,26 +81,31 @@ glm::vec3 parseColor(const std::string& text) {
     return {r, g, b};
 }
 
+// Frames done: a bar on a terminal (stdout and stderr both), a JSON line a frame with --json,
+// nothing when stdout is a file or a pipe (the summary says it all).
 class Progress {
 public:
-    Progress(std::uint32_t total, bool quiet) : total_(total), tty_(isatty(fileno(stderr))), quiet_(quiet) {}
+    Progress(std::uint32_t total, bool json)
+        : total_(total), tty_(isatty(fileno(stdout)) && isatty(fileno(stderr))), json_(json) {}
     void frame(std::uint32_t done, double gpuMs) {
-        if (quiet_) return;
-        if (tty_) {
+        if (json_) {
+            std::fprintf(stderr, "%s\n",
+                         nlohmann::json({{"event", "frame"}, {"frames_done", done}, {"frames_total", total_}, {"gpu_ms", gpuMs}})
+                             .dump()
+                             .c_str());
+        } else if (tty_) {
             const int width = 30;
             int filled = int(std::lround(double(done) / total_ * width));
             std::fprintf(stderr, "\r  [%s%s] %u/%u frames", std::string(filled, '#').c_str(),
                          std::string(width - filled, ' ').c_str(), done, total_);
             if (done == total_) std::fprintf(stderr, "\n");
-        } else {
-            std::fprintf(stderr, "frame %u/%u (gpu %.1f ms)\n", done, total_, gpuMs);
         }
         std::fflush(stderr);
     }
 
 private:
     std::uint32_t total_;
-    bool tty_, quiet_;
+    bool tty_, json_;
 };
 
 // The options as a request: every refusal of bad input happens here or in renderScene before
@@ -161,6 +169,14 @@ turntable::SceneRenderRequest renderRequest(const RenderArgs& a) {
         std::error_code ec;
         if (!fs::is_regular_file(rq.environment.file, ec)) throw InputError(a.env, "no such file");
     }
+    if (!a.video.empty()) c.video = video::parseVideoFormat(a.video);
+    if (a.fps != 0) {
+        if (!(a.fps > 0 && a.fps <= 1000)) throw InputError("--fps", "must be in (0, 1000]");
+        c.fps = a.fps;
+    }
+    c.thumbnails = a.thumbnails;
+    c.displayRequest = {a.ocio, a.display, a.view};
+    turntable::resolveDisplay(c);
     rq.out = a.output;
     rq.force = a.force;
     rq.cache = a.cache;
@@ -191,6 +207,10 @@ nlohmann::json renderJson(const RenderArgs& a, const turntable::SceneRenderReque
             {"complexity", rq.config.level},
             {"from_cache", r.fromCache},
             {"frames", frames},
+            {"display", r.info.value("display", nlohmann::json())},
+            {"video", rq.config.video == video::VideoFormat::None ? nlohmann::json(nullptr)
+                                                                 : nlohmann::json(video::fileName(rq.config.video))},
+            {"thumbnails", rq.config.thumbnails},
             {"timings",
              {{"bake_ms", r.bakeMs},
               {"setup_ms", r.info.at("setup_ms")},
@@ -237,7 +257,15 @@ Command registerRender(CLI::App& app) {
     cmd->add_flag("--shadows,!--no-shadows", a->shadows,
                   "shadow map for the key light or the brightest distant light (default on)");
     cmd->add_flag("--exr", a->exr, "also write linear EXR frames");
-    cmd->add_flag("--json", a->json, "print a JSON summary with per-frame GPU times");
+    cmd->add_option("--video", a->video, "also the turntable as a video: mp4 (H.264) | webm (VP9) | gif | none")
+        ->check(CLI::IsMember({"mp4", "webm", "gif", "none"}));
+    cmd->add_option("--fps", a->fps, "frame rate of the video and of the turntable (24)");
+    cmd->add_flag("--thumbnails", a->thumbnails,
+                  "also a USD asset's thumbnail, six cards and NAME_thumbnail.usda (into the output directory)");
+    cmd->add_option("--ocio", a->ocio, "OpenColorIO config (default $OCIO, else the built-in one; 'builtin' forces it)");
+    cmd->add_option("--display", a->display, "OCIO display (default: the config's)");
+    cmd->add_option("--view", a->view, "OCIO view (default: the config's; built-in: Neutral | ACES fitted | Raw)");
+    cmd->add_flag("--json", a->json, "print a JSON summary with per-frame GPU times (progress: JSON lines on stderr)");
     cmd->add_option("--cache", a->cache, "artifact cache directory (default $XDG_CACHE_HOME/heliograph)");
     cmd->add_option("--variant", a->variants, "USD variant selection SET=NAME (repeatable)");
     cmd->add_option("--variant-fallback", a->variantFallbacks,

@@ -17,6 +17,10 @@ struct TurntableArgs {
     std::optional<std::uint32_t> frames, cubeSize, startFrame;
     std::vector<std::string> only;
     bool planAll = false, bakesOnly = false;
+    std::optional<std::string> video;
+    std::optional<double> fps;
+    std::string ocio, display, view;
+    bool thumbnails = false;
     bool prune = false;
     bool json = false;
     GpuOptions gpu;
@@ -46,6 +50,14 @@ void addTurntableOptions(CLI::App& cmd, TurntableArgs& a) {
                  "cache keys are then the whole run's: what `submit`'s tasks run)");
     cmd.add_flag("--bakes-only", a.bakesOnly,
                  "build only the environment bakes and BRDF table of the scenes, publish nothing (`submit`'s bake job)");
+    cmd.add_option("--video", a.video, "also a video per scene: mp4 (H.264) | webm (VP9) | gif | none")
+        ->check(CLI::IsMember({"mp4", "webm", "gif", "none"}));
+    cmd.add_option("--fps", a.fps, "frame rate of the videos and of turntable.usda (default 24)");
+    cmd.add_flag("--thumbnails", a.thumbnails,
+                 "also each USD scene's thumbnail, six cards and NAME_thumbnail.usda (into OUT, never beside the asset)");
+    cmd.add_option("--ocio", a.ocio, "OpenColorIO config (default $OCIO, else the built-in one; 'builtin' forces it)");
+    cmd.add_option("--display", a.display, "OCIO display (default: the config's)");
+    cmd.add_option("--view", a.view, "OCIO view (default: the config's; built-in: Neutral | ACES fitted | Raw)");
     cmd.add_flag("--prune", a.prune,
                  "remove the outputs in OUT of scenes that are no longer in DIR (default: keep and list them)");
     cmd.add_flag("--json", a.json, "print the report (report.json) to stdout, and progress as JSON lines on stderr");
@@ -68,6 +80,12 @@ turntable::TurntableOptions turntableOptions(const TurntableArgs& a, bool plan, 
     if (!a.size.empty()) o.size = a.size;
     if (!a.complexity.empty()) o.complexity = a.complexity;
     o.cubeSize = a.cubeSize;
+    o.video = a.video;
+    o.fps = a.fps;
+    if (a.thumbnails) o.thumbnails = true;
+    o.ocio = a.ocio;
+    o.display = a.display;
+    o.view = a.view;
     o.plan = plan;
     o.device = {a.gpu.device, a.gpu.validation};
     o.progress = progress;

@@ -7,5 +7,6 @@ add_library(heliograph_turntable STATIC discovery.cpp asset_scan.cpp turntable_c
 target_include_directories(heliograph_turntable PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(heliograph_turntable PUBLIC heliograph_engine heliograph_render_stage heliograph_scene
                       heliograph_environment_stages heliograph_publish
-                      heliograph_import_stage
-                      PRIVATE heliograph_subdivide heliograph_bake heliograph_usd fmt::fmt)
+                      heliograph_import_stage heliograph_colour heliograph_video
+                      PRIVATE heliograph_subdivide heliograph_bake heliograph_usd heliograph_video_stage
+                              heliograph_thumbnails_stage fmt::fmt)

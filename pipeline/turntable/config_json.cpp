@@ -236,6 +236,22 @@ TurntableConfig loadTurntableConfig(const fs::path& dir) {
              if (!v.is_boolean()) r.fail(k, "expected true or false");
              c.shadows = v.get<bool>();
          }},
+        {"video",
+         [&](const json& v, const std::string& k) {
+             c.video = video::parseVideoFormat(choice(r, v, k, {"mp4", "webm", "gif", "none"}));
+         }},
+        {"thumbnails",
+         [&](const json& v, const std::string& k) {
+             if (!v.is_boolean()) r.fail(k, "expected true or false");
+             c.thumbnails = v.get<bool>();
+         }},
+        {"ocio",
+         [&](const json& v, const std::string& k) {
+             fs::path f = text(r, v, k);
+             c.displayRequest.ocio = f == "builtin" || f.is_absolute() ? f.string() : (dir / f).lexically_normal().string();
+         }},
+        {"display", [&](const json& v, const std::string& k) { c.displayRequest.display = text(r, v, k); }},
+        {"view", [&](const json& v, const std::string& k) { c.displayRequest.view = text(r, v, k); }},
         {"environment", [&](const json& v, const std::string&) { readEnvironment(r, v, c, dir); }},
         {"bake", [&](const json& v, const std::string&) { readBake(r, v, c); }},
         {"render", [&](const json& v, const std::string&) { readRender(r, v, c); }},

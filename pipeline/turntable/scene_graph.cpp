@@ -1,5 +1,8 @@
 #include "pipeline/turntable/scene_graph.h"
 
+#include "stages/thumbnails/thumbnail_stage.h"
+#include "stages/video/video_stage.h"
+
 #include "pipeline/turntable/discovery.h"
 #include "stages/bake/sky_params.h"
 #include "stages/import/import_stage.h"
@@ -122,9 +125,23 @@ SceneNodes addScene(engine::Graph& graph, NodeId import, const SceneInput& scene
     }
     std::optional<NodeId> probe;
     if (n.environment) probe = n.environment->probe;
-    n.render = graph.add(std::make_shared<render::RenderSceneStage>(rs, textureHashes(facts, index), config.sheet,
-                                                                    config.frameFiles),
-                         {import, probe}, mine);
+    auto look = std::make_shared<render::RenderSceneStage>(rs, textureHashes(facts, index), config.sheet,
+                                                           config.frameFiles);
+    look->setDisplay(config.display);
+    n.render = graph.add(look, {import, probe}, mine);
+
+    if (config.video != video::VideoFormat::None)
+        n.video = graph.add(std::make_shared<videostage::EncodeVideoStage>(config.video, config.fps), {n.render}, mine);
+    else
+        leftOut.push_back({"EncodeVideo", mine, "no video asked for (--video mp4|webm|gif, or \"video\" in heliograph.json)"});
+    const bool usd = import::sceneFormat(scene.path) == import::SceneFormat::Usd;
+    if (config.thumbnails && usd)
+        n.thumbnails = graph.add(std::make_shared<thumbnails::RenderThumbnailsStage>(look, config.display, scene.stem),
+                                 {import, probe}, mine);
+    else
+        leftOut.push_back({"RenderThumbnails", mine,
+                           config.thumbnails ? "not a USD scene: usd-wg's thumbnail layer is for USD assets"
+                                             : "no thumbnails asked for (--thumbnails, or \"thumbnails\" in heliograph.json)"});
     return n;
 }
 

@@ -3,7 +3,9 @@
 // environment's products. The decisions come from planScene (scene_plan.h).
 //
 //   Import ─► RenderScene ◄─ LightProbe ◄─ LoadEnvironment | SkyLight
-//                                      ◄─ BrdfLut
+//        │         │                   ◄─ BrdfLut
+//        │         └─► EncodeVideo                  (config.video)
+//        └─► RenderThumbnails ◄─ LightProbe          (config.thumbnails, USD scenes)
 // Subdivision runs inside RenderScene (at the configured level), from the authored cage, so
 // the shadow pass can draw coarser levels of the same cage; there is no separate node for it.
 #pragma once
@@ -68,6 +70,7 @@ EnvironmentNodes addEnvironment(engine::Graph& graph, const EnvironmentInput& en
 
 struct SceneNodes {
     NodeId import = 0, render = 0;
+    std::optional<NodeId> video, thumbnails;  // EncodeVideo, RenderThumbnails: when asked for
     std::optional<EnvironmentNodes> environment;
     render::RenderSettings settings;
     ScenePlan plan;

@@ -8,6 +8,7 @@
 #include "stages/publish/output_dir.h"
 #include "stages/render/render_scene_stage.h"
 #include "stages/render/view_setup.h"
+#include "stages/thumbnails/thumbnail_stage.h"
 
 #include <fstream>
 
@@ -33,17 +34,28 @@ double ranMs(const engine::Executor& ex, NodeId id) {
 
 // The turntable's files, copied out of its cache entry (each verified as it is read) into
 // `out`, replaced atomically: the staged directory is synced and renamed as a whole.
-void copyFrames(const engine::ArtifactReader& entry, json info, const fs::path& scene, const fs::path& out) {
+// With them the video (EncodeVideo's entry) and the thumbnails, cards and their layer
+// (RenderThumbnails' entry), when asked for.
+void copyFrames(const engine::ArtifactReader& entry, json info, const fs::path& scene, const fs::path& out,
+                const engine::ArtifactReader* video, const engine::ArtifactReader* pictures) {
     StagedDirectory staged(out);
-    const std::vector<std::string> files = render::turntableFiles(info);
-    for (const auto& name : files) {
+    std::vector<std::string> files;
+    auto put = [&](const std::string& name, const std::vector<std::uint8_t>& bytes) {
         const fs::path to = staged.path() / name;
         if (to.has_parent_path()) fs::create_directories(to.parent_path());
-        const std::vector<std::uint8_t> bytes = entry.read(name);
         std::ofstream f(to, std::ios::binary);
         f.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
         if (!f.flush()) throw std::runtime_error("cannot write " + to.string());
-    }
+        files.push_back(name);
+    };
+    for (const auto& name : render::turntableFiles(info)) put(name, entry.read(name));
+    if (video)
+        for (const auto& name : video->files())
+            if (name.starts_with("turntable.")) put(name, video->read(name));
+    if (pictures)
+        for (const auto& [name, bytes] :
+             thumbnails::deliveredPictures(*pictures, fs::relative(fs::absolute(scene), fs::absolute(out)).generic_string()))
+            put(name, bytes);
     // The manifest that makes the directory ours (what a later render may replace).
     info["heliograph"] = kVersion;
     info["kind"] = publish::kOutputKindTurntable;
@@ -99,7 +111,16 @@ SceneRender renderScene(const SceneRenderRequest& rq) {
     index.save();
     auto entry = cache.open(graph.node(nodes.render).key);
     if (!entry) throw std::runtime_error("render: the frames left the cache before they were copied out");
-    copyFrames(*entry, out.info, input.path, rq.out);
+    auto entryOf = [&](const std::optional<NodeId>& node) -> std::optional<engine::ArtifactReader> {
+        if (!node) return std::nullopt;
+        ex.obtain(*node);
+        auto e = cache.open(graph.node(*node).key);
+        if (!e) throw std::runtime_error("render: " + graph.node(*node).stage->name() + " left the cache before it was copied out");
+        return e;
+    };
+    const auto video = entryOf(nodes.video);
+    const auto pictures = entryOf(nodes.thumbnails);
+    copyFrames(*entry, out.info, input.path, rq.out, video ? &*video : nullptr, pictures ? &*pictures : nullptr);
     out.environment = describe(env, facts, rq.environmentLabel);
     if (gpu.created()) out.device = gpu.device();
     return out;

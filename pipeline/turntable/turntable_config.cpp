@@ -12,6 +12,8 @@
 #include "stages/bake/sky_params.h"
 #include "stages/subdivide/refine.h"
 
+#include <cstdlib>
+
 namespace heliograph::turntable {
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -39,6 +41,20 @@ std::pair<std::uint32_t, std::uint32_t> parseSize(const std::string& text, const
     std::uint32_t w = std::stoul(m[1]), h = std::stoul(m[2]);
     if (w == 0 || h == 0 || w > 16384 || h > 16384) throw InputError(where, "size must be 1..16384 on each side");
     return {w, h};
+}
+
+void resolveDisplay(TurntableConfig& c) {
+    c.display = colour::resolveDisplay(c.displayRequest, std::getenv("OCIO"));
+    if (!c.display.builtin()) return;
+    using Tonemap = render::RenderSettings::Tonemap;
+    colour::BuiltinView v = colour::BuiltinView::Neutral;
+    if (!c.displayRequest.view.empty() && colour::parseBuiltinView(c.display.view, v))
+        c.render.tonemap = v == colour::BuiltinView::AcesFitted ? Tonemap::Aces
+                           : v == colour::BuiltinView::Raw      ? Tonemap::None
+                                                                : Tonemap::Neutral;
+    c.display.view = colour::builtinViewName(c.render.tonemap == Tonemap::Aces   ? colour::BuiltinView::AcesFitted
+                                             : c.render.tonemap == Tonemap::None ? colour::BuiltinView::Raw
+                                                                                 : colour::BuiltinView::Neutral);
 }
 
 TurntableConfig turntableDefaults() {

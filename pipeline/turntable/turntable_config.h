@@ -13,10 +13,15 @@
 //     "render": {"msaa": 4, "exposure": 0, "tonemap": "neutral|aces|none",
 //                "background": "environment|color|transparent", "ambient": [r, g, b],
 //                "shading": "multiscatter|seed"},   seed: the seed's split sum, no energy compensation
-//     "contact_sheet": {"columns": 6, "thumb_width": 160}   (default: ceil(sqrt(frames)), <= 256)
+//     "contact_sheet": {"columns": 6, "thumb_width": 160},  (default: ceil(sqrt(frames)), <= 256)
+//     "video": "mp4|webm|gif|none",            turntable.<ext> per scene (default none)
+//     "thumbnails": false,                     thumbnails/, cards/, <name>_thumbnail.usda (USD scenes)
+//     "ocio": "config.ocio" | "builtin", "display": "sRGB", "view": "Neutral"   (formats/colour)
 //   }
 #pragma once
 
+#include "formats/colour/display_transform.h"
+#include "formats/video/video.h"
 #include "stages/render/render_scene_stage.h"
 #include "stages/bake/bake_settings.h"
 #include "stages/render/turntable.h"
@@ -51,7 +56,16 @@ struct TurntableConfig {
     render::RenderSettings render;
     render::ContactSheetLayout sheet;  // ceil(sqrt(frames)) columns, thumbnails at most 256 wide
     render::FrameFiles frameFiles{"frames/frame.####.png", 1};
+    video::VideoFormat video = video::VideoFormat::None;  // EncodeVideo: turntable.mp4 | .webm | .gif
+    bool thumbnails = false;  // RenderThumbnails, for USD scenes
+    colour::DisplayRequest displayRequest;  // --ocio / --display / --view, or heliograph.json's
+    colour::DisplayTransform display;       // what they name, once resolveDisplay() ran
 };
+
+// Resolves c.displayRequest against $OCIO into c.display (InputError naming the flag or config
+// when the display or view does not exist). With the built-in config the views are the
+// renderer's tone curves: a view named picks c.render.tonemap, else the tone mapper names it.
+void resolveDisplay(TurntableConfig& c);
 
 // The defaults `run` and `render` share (a turntable must not depend on the command that made
 // it): the automatic cube size (source height / 2), the 512^2 BRDF LUT, 4x MSAA, PBR Neutral

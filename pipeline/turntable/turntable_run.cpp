@@ -68,6 +68,22 @@ TurntableConfig runConfig(const TurntableOptions& o) {
         throw InputError("--complexity", "must be low, medium, high or veryhigh, not '" + config.complexity + "'");
     }
     if (!o.env.empty() && !fs::is_regular_file(o.env)) throw InputError(o.env.string(), "--env: no such file");
+    if (o.video) {
+        try {
+            config.video = video::parseVideoFormat(*o.video);
+        } catch (const std::invalid_argument& e) {
+            throw InputError("--video", e.what());
+        }
+    }
+    if (o.fps) {
+        if (!(*o.fps > 0 && *o.fps <= 1000)) throw InputError("--fps", "must be in (0, 1000]");
+        config.fps = *o.fps;
+    }
+    if (o.thumbnails) config.thumbnails = *o.thumbnails;
+    if (!o.ocio.empty()) config.displayRequest.ocio = o.ocio;
+    if (!o.display.empty()) config.displayRequest.display = o.display;
+    if (!o.view.empty()) config.displayRequest.view = o.view;
+    resolveDisplay(config);
     return config;
 }
 
@@ -142,7 +158,7 @@ NodeId addPublish(engine::Graph& graph, const SceneWork& w, const SceneNodes& n,
     pp.metersPerUnit = w.facts->metersPerUnit;
     std::optional<NodeId> bake, lut;
     if (n.environment) bake = n.environment->bake, lut = n.environment->lut;
-    return graph.add(std::make_shared<publish::PublishStage>(pp), {n.render, bake, lut, std::nullopt},  // no video yet
+    return graph.add(std::make_shared<publish::PublishStage>(pp), {n.render, bake, lut, n.video, n.thumbnails},
                      {{"scene", {w.found.stem}}});
 }
 
@@ -292,7 +308,10 @@ TurntableResult runTurntables(const TurntableOptions& o) {
         sinks.push_back(w.publish);
     }
 
-    if (o.progress) o.progress->setTotal(graph.size());
+    if (o.progress) {
+        o.progress->setTotal(graph.size());
+        o.progress->countScenes(sinks.size(), "Publish");
+    }
     if (o.plan) ex.predict(sinks);
     else ex.runSinks(sinks);
     if (o.progress) o.progress->done();
@@ -312,7 +331,10 @@ TurntableResult runTurntables(const TurntableOptions& o) {
         {"jobs", eo.jobs},
         {"settings", {{"frames", config.frames}, {"size", fmt::format("{}x{}", config.width, config.height)},
                       {"complexity", config.complexity}, {"cube_size", config.bake.cubeSize},
-                      {"lut_size", config.bake.lutSize}}},
+                      {"lut_size", config.bake.lutSize}, {"fps", config.fps},
+                      {"video", video::formatName(config.video)}, {"thumbnails", config.thumbnails},
+                      {"display", {{"config", config.display.builtin() ? "builtin" : config.display.config.string()},
+                                   {"display", config.display.display}, {"view", config.display.view}}}}},
         {"scenes", scenes},
         {"not_scenes", notScenesReport(found, work, o.dir)},
         {"stages", stages},

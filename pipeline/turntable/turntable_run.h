@@ -46,6 +46,10 @@ struct TurntableOptions {
     std::optional<std::string> complexity;
     std::optional<std::uint32_t> cubeSize;
     std::vector<std::string> only;  // --only: stems, paths relative to dir or file names; empty: every scene
+    std::optional<std::string> video;  // mp4 | webm | gif | none
+    std::optional<double> fps;
+    std::optional<bool> thumbnails;
+    std::string ocio, display, view;  // empty: heliograph.json's, then $OCIO / the built-in config
     bool prune = false;  // remove the stale outputs (of scenes no longer in DIR) from OUT
     bool plan = false;  // predict only: import what must be imported to decide, write nothing
     // --plan-all: plan every scene of dir, as a run of all of them does, and run and report only

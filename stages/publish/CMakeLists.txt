@@ -4,4 +4,5 @@ add_library(heliograph_publish STATIC layers.cpp publish_stage.cpp run_report.cp
             output_dir.cpp)
 target_include_directories(heliograph_publish PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(heliograph_publish PUBLIC heliograph_engine glm::glm nlohmann_json::nlohmann_json
-                      PRIVATE heliograph_environment_stages heliograph_core heliograph_image heliograph_render fmt::fmt)
+                      PRIVATE heliograph_environment_stages heliograph_thumbnails_stage heliograph_core heliograph_image heliograph_render
+                              fmt::fmt)

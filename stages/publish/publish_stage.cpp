@@ -9,6 +9,7 @@
 #include "stages/publish/environment_thumbnail.h"
 #include "stages/publish/output_dir.h"
 #include "stages/publish/layers.h"
+#include "stages/thumbnails/thumbnail_stage.h"
 
 #include <fmt/format.h>
 
@@ -53,6 +54,7 @@ engine::Value PublishStage::run(const engine::Inputs& in, engine::StageContext& 
     const engine::ArtifactReader* env = in.artifact(1);
     const engine::ArtifactReader* lut = in.artifact(2);
     const engine::ArtifactReader* video = in.artifact(3);
+    const engine::ArtifactReader* pictures = in.artifact(4);
     // OUT/<stem>/ is replaced only when it holds nothing but an earlier publish.
     checkReplaceable(sceneDir(), kOutputKindPublished, "--out", false);
     fs::create_directories(p_.outDir);
@@ -137,6 +139,8 @@ engine::Value PublishStage::run(const engine::Inputs& in, engine::StageContext& 
         product("brdf_lut.ktx2", l.brdfLutFile, l.brdfLutHash);
     }
     putText("lighting.usda", lightingUsda(l));
+    if (pictures)
+        for (const auto& [name, bytes] : thumbnails::deliveredPictures(*pictures, p_.assetPath)) put(name, bytes);
 
     // Written last: its presence with this key is what upToDate() trusts.
     writeFileAtomic(staged.path() / kMarker,

@@ -1,6 +1,8 @@
 // Publish: one scene's turntable into OUT/<stem>/:
 //   frames/frame_####.png, contact_sheet.png      (copied from the RenderScene artifact)
 //   turntable.mp4 | .webm | .gif                  (copied from the EncodeVideo artifact, if any)
+//   thumbnails/<name>.png, cards/<name>_*.png,    (from the RenderThumbnails artifact, if any,
+//   <name>_thumbnail.usda                          and the layer pointing USD tools at them)
 //   ibl/                                          (the products as `bake` writes them, and the
 //                                                  DomeLight's lat-long radiance.exr)
 //   turntable.usda, lighting.usda                 (layers.h)
@@ -67,7 +69,8 @@ public:
     std::uint32_t version() const override { return 1; }
     std::vector<engine::PinSpec> inputPins() const override {
         return {engine::artifactPin("render"), engine::artifactPin("environment", true),
-                engine::artifactPin("brdf_lut", true), engine::artifactPin("video", true)};
+                engine::artifactPin("brdf_lut", true), engine::artifactPin("video", true),
+                engine::artifactPin("thumbnails", true)};
     }
     const std::type_info& outputType() const override { return typeid(nlohmann::json); }
     void describe(engine::KeyBuilder& key) const override;

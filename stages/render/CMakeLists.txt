@@ -32,5 +32,5 @@ target_link_libraries(heliograph_render
 # RenderScene as an engine stage (kept apart so the renderer itself does not depend on the engine).
 add_library(heliograph_render_stage STATIC render_scene_stage.cpp)
 target_include_directories(heliograph_render_stage PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(heliograph_render_stage PUBLIC heliograph_engine heliograph_render
+target_link_libraries(heliograph_render_stage PUBLIC heliograph_engine heliograph_render heliograph_colour
                       PRIVATE heliograph_image fmt::fmt TBB::tbb)

@@ -1,5 +1,6 @@
 #include "stages/render/render_scene_stage.h"
 
+#include "formats/colour/texture_spaces.h"
 #include "formats/image/image_writers.h"
 #include "pipeline/engine/field_json.h"
 #include "stages/render/render_fields.h"
@@ -69,6 +70,7 @@ void RenderSceneStage::describe(engine::KeyBuilder& key) const {
     for (const auto& [path, hash] : textures_) key.add("texture:" + path, hash);
     key.add("sheet_columns", sheet_.columns).add("sheet_thumb_width", sheet_.thumbWidth);
     key.add("frame_pattern", files_.pattern).add("first_frame", files_.first).add("exr", files_.exr);
+    if (!display_.builtin()) key.add("display", display_.key);
     key.addSpirvPrefix("render/");
     key.add("format", kRenderFormat);
 }
@@ -78,6 +80,11 @@ Value RenderSceneStage::run(const engine::Inputs& in, engine::StageContext& ctx)
     engine::ArtifactWriter& out = *ctx.output;
     auto scene = in.get<scene::Scene>(0);
     auto env = in.get<Environment>(1);
+    if (colour::declaresColourSpace(*scene)) {  // textures into the rendering space
+        auto converted = std::make_shared<scene::Scene>(*scene);
+        for (const auto& w : colour::resolveTextureSpaces(*converted, display_.config).warnings) ctx.warn(w);
+        scene = converted;
+    }
     auto renderer = ctx.gpu->service<TurntableRenderer>(
         [&] { return std::make_shared<TurntableRenderer>(ctx.gpu->device(), ctx.gpu->pool()); });
     auto start = std::chrono::steady_clock::now();
@@ -94,7 +101,12 @@ Value RenderSceneStage::run(const engine::Inputs& in, engine::StageContext& ctx)
         // Frame i is encoded while frame i + 1 renders: at most two frames are held.
         BackgroundTasks writes(2);
         for (std::uint32_t i = 0; i < s_.frames; ++i) {
-            auto f = std::make_shared<RenderedFrame>(renderer->renderFrame(i, s_, env, /*keepLinear=*/files_.exr));
+            // A config file's display/view needs the linear pixels, as the EXRs do.
+            auto f = std::make_shared<RenderedFrame>(
+                renderer->renderFrame(i, s_, env, /*keepLinear=*/files_.exr || !display_.builtin()));
+            if (!display_.builtin())
+                f->srgba8 = colour::encodeDisplay(f->linearRgba.data(), std::size_t(f->width) * f->height, s_.exposure,
+                                                  display_);
             const std::string png = files_.png(i), exr = files_.exr ? files_.exrName(i) : "";
             if (fs::path(png).has_parent_path()) fs::create_directories(out.dir() / fs::path(png).parent_path());
             writes.submit([&, f, i, png, exr] {
@@ -134,6 +146,10 @@ Value RenderSceneStage::run(const engine::Inputs& in, engine::StageContext& ctx)
               {"radius", sphere.radius},
               {"up_axis", scene->upAxis == scene::UpAxis::Z ? "Z" : "Y"},
               {"frames", frames},
+              {"display",
+               {{"config", display_.builtin() ? "builtin" : display_.config.string()},
+                {"display", display_.display},
+                {"view", display_.view}}},
               {"msaa", renderer->effectiveMsaa(s_.msaa)},
               {"main_pass", render::describe(renderer->mainPass(s_))},
               {"setup_ms", setupMs},

@@ -6,6 +6,7 @@
 // points only.
 #pragma once
 
+#include "formats/colour/display_transform.h"
 #include "formats/scene.h"
 #include "pipeline/engine/stage.h"
 #include "stages/render/turntable.h"
@@ -60,12 +61,18 @@ public:
 
     const RenderSettings& settings() const { return s_; }
     const FrameFiles& files() const { return files_; }
+    // The display transform, and the config textures are converted with (formats/colour). A
+    // config file's display/view runs on the CPU over the linear frames; the built-in one is the
+    // display pass's tone curve (s_.tonemap) and adds nothing to the key.
+    void setDisplay(colour::DisplayTransform display) { display_ = std::move(display); }
+    const colour::DisplayTransform& display() const { return display_; }
 
 private:
     RenderSettings s_;
     std::vector<std::pair<std::string, std::string>> textures_;
     ContactSheetLayout sheet_;
     FrameFiles files_;
+    colour::DisplayTransform display_;
 };
 
 // The files of a rendered turntable's cache entry that make its output: every frame (and EXR)

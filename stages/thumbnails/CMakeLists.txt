@@ -13,4 +13,4 @@ target_link_libraries(heliograph_thumbnails PUBLIC heliograph_card_views heliogr
 add_library(heliograph_thumbnails_stage STATIC thumbnail_stage.cpp)
 target_include_directories(heliograph_thumbnails_stage PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(heliograph_thumbnails_stage PUBLIC heliograph_engine heliograph_render_stage heliograph_colour
-                      PRIVATE heliograph_thumbnails heliograph_image)
+                      PRIVATE heliograph_thumbnails heliograph_card_views heliograph_image)

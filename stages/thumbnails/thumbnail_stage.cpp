@@ -64,4 +64,18 @@ Value RenderThumbnailsStage::load(const engine::ArtifactReader& in, engine::Stag
     return Value::make<ThumbnailSet>(std::move(set));
 }
 
+std::vector<std::pair<std::string, std::vector<std::uint8_t>>> deliveredPictures(const engine::ArtifactReader& entry,
+                                                                                  const std::string& assetPath) {
+    const json set = json::parse(entry.readText("thumbnails.json"));
+    const std::string name = set.value("name", "");
+    std::vector<std::pair<std::string, std::vector<std::uint8_t>>> out;
+    for (const auto& f : set.at("files")) out.emplace_back(f.get<std::string>(), entry.read(f.get<std::string>()));
+    std::array<std::string, 6> cards;
+    for (std::size_t i = 0; i < 6; ++i) cards[i] = "./" + pictureFile(name, kCardFaces[i]);
+    const std::string layer = thumbnailLayerUsda(assetPath, set.value("root_prim", ""), set.value("up_axis", "Y") == "Z",
+                                                 "./" + pictureFile(name, "thumbnail"), cards);
+    out.emplace_back(name + "_thumbnail.usda", std::vector<std::uint8_t>(layer.begin(), layer.end()));
+    return out;
+}
+
 }  // namespace heliograph::thumbnails

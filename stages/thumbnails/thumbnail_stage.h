@@ -46,4 +46,9 @@ private:
 // "thumbnails/<name>.png", "cards/<name>_XPos.png" (face "thumbnail" or a card face).
 std::string pictureFile(const std::string& name, const std::string& face);
 
+// What a RenderThumbnails entry delivers beside a turntable: its pictures and <name>_thumbnail.usda
+// (card_views.h), the layer sublayering the asset at `assetPath` (relative to the layer).
+std::vector<std::pair<std::string, std::vector<std::uint8_t>>> deliveredPictures(const engine::ArtifactReader& entry,
+                                                                                  const std::string& assetPath);
+
 }  // namespace heliograph::thumbnails

@@ -156,7 +156,8 @@ TEST(RenderCli, FramesAndContactSheetHaveTheRequestedSizeAndLayout) {
     ASSERT_EQ(r.status, 0) << describe(r);
     EXPECT_NE(r.out.find("rendered 5 frames"), std::string::npos) << r.out;
     EXPECT_EQ(r.out.find("from the cache"), std::string::npos) << r.out;
-    EXPECT_NE(r.err.find("frame 5/5"), std::string::npos) << "no progress on stderr:\n" << r.err;
+    // stdout is a pipe here: no progress (live progress is for a terminal, JSON lines for --json).
+    EXPECT_EQ(r.err.find("5/5"), std::string::npos) << "progress although stdout is not a terminal:\n" << r.err;
     RunResult again = robustness::runHeliograph(args, std::chrono::seconds(180));
     ASSERT_EQ(again.status, 0) << describe(again);
     EXPECT_NE(again.out.find("(from the cache)"), std::string::npos) << "the same render twice:\n" << again.out;
@@ -221,8 +222,21 @@ TEST(RenderCli, JsonReportsOneGpuTimePerFrameAndNothingElseOnStdout) {
     RunResult r = render({(kShowroom / "creased_cube.usda").string(), "--frames", "3", "--size", "40x30", "--msaa", "1",
                           "--json", "-o", (dir / "out").string()});
     ASSERT_EQ(r.status, 0) << describe(r);
-    EXPECT_EQ(r.err.find("frame 1/3"), std::string::npos) << "--json still printed progress:\n" << r.err;
     nlohmann::json j = parseJson(r);
+    // Progress is JSON lines on stderr, one per frame rendered now (none when the frames were
+    // in the cache), the last one complete.
+    std::vector<nlohmann::json> events;
+    for (const auto& l : r.errLines()) {
+        if (!l.starts_with("{")) continue;  // a warning (lavapipe's, say) is not progress
+        nlohmann::json e = nlohmann::json::parse(l, nullptr, false);
+        ASSERT_FALSE(e.is_discarded()) << "not a JSON line on stderr: " << l;
+        if (e.value("event", "") == "frame") events.push_back(e);
+    }
+    ASSERT_EQ(events.size(), j.value("from_cache", false) ? 0u : 3u) << r.err;
+    if (!events.empty()) {
+        EXPECT_EQ(events.back()["frames_done"], 3);
+        EXPECT_EQ(events.back()["frames_total"], 3);
+    }
     ASSERT_TRUE(j.contains("frames")) << r.out;
     ASSERT_EQ(j["frames"].size(), 3u);
     double sum = 0;
