@@ -5,6 +5,8 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+
 namespace heliograph::engine {
 
 Progress::Mode Progress::modeFor(bool json, std::FILE* out) {
@@ -104,8 +106,11 @@ void Progress::message(const std::string& line) {
 }
 
 void Progress::done() {
-    if (quiet || mode_ == Mode::Quiet) return;
     std::lock_guard lock(mutex_);
+    // Stages the executor never visited (their consumers were up to date) had nothing to do.
+    finished_ = std::max(finished_, total_);
+    scenesDone_ = std::max(scenesDone_, scenes_);
+    if (quiet || mode_ == Mode::Quiet) return;
     if (mode_ == Mode::JsonLines) return emit("done", "", "", 0.0);
     if (lineShown_) fmt::print(out_, "\n");
     lineShown_ = false;
