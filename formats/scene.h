@@ -103,7 +103,8 @@ struct TextureRef {
     bool valid() const { return !path.empty() || !bytes.empty(); }
 };
 
-// Metallic-roughness PBR (glTF's model); UsdPreviewSurface's specular workflow is converted.
+// Metallic-roughness PBR (glTF's model). UsdPreviewSurface's specular workflow keeps its own F0
+// (specularColor) beside an unchanged diffuse colour, as Storm shades it.
 struct Material {
     std::string name;  // USD material path or glTF material name
     glm::vec4 baseColorFactor{0.18f, 0.18f, 0.18f, 1.0f};
@@ -114,6 +115,13 @@ struct Material {
     float occlusionStrength = 1.0f;
     float normalScale = 1.0f;
     float ior = 1.5f;
+    // UsdPreviewSurface useSpecularWorkflow = 1: the non-metal part's F0 is specularColor, not
+    // the ior's (metallic is then 0 and baseColorFactor is diffuseColor).
+    bool specularWorkflow = false;
+    glm::vec3 specularColor{0.0f};
+    // UsdPreviewSurface: a blended surface's opacity scales its diffuse part only; its specular
+    // (and emission) stay, as clear glass reflects (the spec; Storm). glTF's alpha covers all.
+    bool specularThroughOpacity = false;
     AlphaMode alphaMode = AlphaMode::Opaque;
     float alphaCutoff = 0.5f;
     bool doubleSided = false;

@@ -14,8 +14,9 @@ namespace heliograph::scene {
 
 // The layout's version: part of the magic, and of every key whose artifact holds a scene.
 // 3: TextureRef::colorSpace, Light::normalize; 4: Material::vertexColor; 5: glTF materials set
-// vertexColor (the renderer no longer reads the file's extension), so cached glTF imports redo.
-inline constexpr int kSceneCodecVersion = 5;
+// vertexColor (the renderer no longer reads the file's extension), so cached glTF imports redo;
+// 6: Material::specularWorkflow, specularColor, specularThroughOpacity.
+inline constexpr int kSceneCodecVersion = 6;
 
 std::vector<std::uint8_t> encodeScene(const Scene& scene);
 // Throws std::runtime_error for truncated, oversized or foreign data.

@@ -101,6 +101,9 @@ void fields(V& v, Material& m) {
     v("occlusionStrength", m.occlusionStrength);
     v("normalScale", m.normalScale);
     v("ior", m.ior);
+    v("specularWorkflow", m.specularWorkflow);
+    v("specularColor", m.specularColor);
+    v("specularThroughOpacity", m.specularThroughOpacity);
     v("alphaMode", m.alphaMode);
     v("alphaCutoff", m.alphaCutoff);
     v("doubleSided", m.doubleSided);

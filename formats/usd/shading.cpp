@@ -144,11 +144,10 @@ struct Converter {
 
         InputSignal base = signal(s, "inputs:diffuseColor", 3, true);
         if (base.isConstant()) diffuse = glm::vec3(base.value);
-        if (useSpecular) {
-            glm::vec3 converted;
-            specularToMetallic(diffuse, specular, converted, metallic);
-            diffuse = converted;
-        }
+        // The specular workflow keeps diffuseColor as it is and takes specularColor as F0 (F90 = 1),
+        // as Storm's previewSurface does: a red diffuse under a blue specular stays red.
+        m.specularWorkflow = useSpecular;
+        if (useSpecular) m.specularColor = glm::clamp(specular, 0.0f, 1.0f);
         if (!base.isConstant()) baseColorSlot(slots, "diffuseColor", base, diffuse, m.baseColorTexture);
         m.baseColorFactor = glm::vec4(diffuse, opacity);
         if (!useSpecular)
@@ -170,6 +169,7 @@ struct Converter {
             m.alphaCutoff = threshold;
         } else if (opacity < 1.0f || opacityVaries) {
             m.alphaMode = scene::AlphaMode::Blend;
+            m.specularThroughOpacity = true;
         }
     }
 
@@ -189,28 +189,6 @@ struct Converter {
     }
 };
 }  // namespace
-
-void specularToMetallic(const glm::vec3& diffuse, const glm::vec3& specular, glm::vec3& baseColor, float& metallic) {
-    const float dielectric = 0.04f;
-    auto brightness = [](const glm::vec3& c) {
-        return std::sqrt(0.299f * c.r * c.r + 0.587f * c.g * c.g + 0.114f * c.b * c.b);
-    };
-    float d = brightness(diffuse), sp = brightness(specular);
-    float maxSpec = std::max({specular.r, specular.g, specular.b});
-    if (sp < dielectric) {
-        metallic = 0.0f;
-    } else {
-        // Solve a·m² + b·m + c = 0 for the metalness that reproduces both brightnesses.
-        float a = dielectric;
-        float b = d * (1.0f - maxSpec) / (1.0f - dielectric) + sp - 2.0f * dielectric;
-        float c = dielectric - sp;
-        float disc = std::max(b * b - 4.0f * a * c, 0.0f);
-        metallic = std::clamp((-b + std::sqrt(disc)) / (2.0f * a), 0.0f, 1.0f);
-    }
-    glm::vec3 fromDiffuse = diffuse * ((1.0f - maxSpec) / (1.0f - dielectric) / std::max(1.0f - metallic, 1e-4f));
-    glm::vec3 fromSpecular = (specular - glm::vec3(dielectric * (1.0f - metallic))) / std::max(metallic, 1e-4f);
-    baseColor = glm::clamp(glm::mix(fromDiffuse, fromSpecular, metallic * metallic), 0.0f, 1.0f);
-}
 
 namespace {
 bool isSurfaceModel(const std::string& id) {

@@ -26,8 +26,4 @@ ConvertedMaterial convertMaterial(const Stage& stage, const Prim& material, std:
 // The shader prim behind Material `outputs:surface` (through NodeGraphs), or nullptr.
 const Prim* surfaceShader(const Stage& stage, const Prim& material);
 
-// Specular-workflow colours to metallic-roughness (the glTF spec-gloss → metal-rough conversion):
-// solves metallic from perceived diffuse and specular brightness, then the base colour.
-void specularToMetallic(const glm::vec3& diffuse, const glm::vec3& specular, glm::vec3& baseColor, float& metallic);
-
 }  // namespace heliograph::usd

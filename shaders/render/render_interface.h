@@ -97,13 +97,15 @@ struct MaterialUniforms {
     vec4 baseColorFactor;
     vec4 emissive;   // rgb: emissive factor x strength
     vec4 params;     // x: metallic, y: roughness, z: normal scale, w: occlusion strength
-    vec4 alpha;      // x: cutoff, y: mode (0 opaque, 1 mask, 2 blend), z: dielectric F0
+    vec4 alpha;      // x: cutoff, y: mode (0 opaque, 1 mask, 2 blend)
     ivec4 textures;  // x: bit i set = slot i has a texture; y, z, w: channel read for
                      // metallic, roughness, occlusion (0..3)
-    ivec4 normalEncoding;  // x: 1 = texel * 2 - 1 (glTF), 0 = scale/bias already give -1..1
+    ivec4 normalEncoding;  // x: 1 = texel * 2 - 1 (glTF), 0 = scale/bias already give -1..1;
+                           // y: 1 = blending scales only the diffuse part (UsdPreviewSurface)
     vec4 uvTransform[2 * RENDER_TEXTURE_COUNT];  // rows of a 2x3 affine map per slot
     vec4 texScale[RENDER_TEXTURE_COUNT];         // UsdUVTexture scale / bias per slot
     vec4 texBias[RENDER_TEXTURE_COUNT];
+    vec4 dielectricF0;  // rgb: F0 of the non-metal part (the ior's, or a specular workflow's colour)
 };
 
 #define TONEMAP_NEUTRAL 0

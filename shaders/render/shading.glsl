@@ -172,7 +172,7 @@ vec4 shadeSurface(SurfacePoint s, vec4 base) {
     // Clamped (Neubelt & Pettineo): no dark rim and no division by zero at grazing angles.
     float NdotV = max(dot(N, V), 1e-4);
     vec3 albedo = base.rgb;
-    vec3 f0 = mix(vec3(material.alpha.z), albedo, metallic);
+    vec3 f0 = mix(material.dielectricF0.rgb, albedo, metallic);
 
     // The split-sum LUT at this pixel: A (scale of F0) and B (bias), so the single-scattering
     // directional albedo of a white (F = 1) GGX surface is Ess = A + B.
@@ -189,6 +189,7 @@ vec4 shadeSurface(SurfacePoint s, vec4 base) {
     float directAlpha = max(roughness, 0.045);
     directAlpha *= directAlpha;
     vec3 direct = vec3(0.0);
+    vec3 diffuseLight = vec3(0.0);  // the diffuse part of direct + ambient (translucency below)
     for (int i = 0; i < lights.count.x; ++i) {
         LightData light = lights.lights[i];
         int type = int(light.position.w);
@@ -239,6 +240,7 @@ vec4 shadeSurface(SurfacePoint s, vec4 base) {
         float shadow = 1.0;
         if (light.params.z > 0.5 && frame.ibl.z > 0.5) shadow = shadowFactor(s.worldPos, geomN);
         direct += (diffuse + spec) * E * NoL * shadow;
+        diffuseLight += diffuse * E * NoL * shadow;
     }
 
     float ao = 1.0;
@@ -279,15 +281,18 @@ vec4 shadeSurface(SurfacePoint s, vec4 base) {
             vec3 FmsEms = Ems * FssEss * Favg / max(1.0 - Favg * Ems, vec3(1e-4));
             vec3 kD = albedo * (1.0 - metallic) * (1.0 - FssEss - FmsEms);
             ambient = (FssEss * prefiltered + (FmsEms + kD) * irradiance) * frame.envScale.rgb;
+            diffuseLight += kD * irradiance * frame.envScale.rgb * ao;
         } else {
             // The seed's split-sum IBL, term by term (--shading seed).
             vec3 diffuseIbl = irradiance * albedo;
             vec3 specularIbl = prefiltered * FssEss;
             vec3 kD = (1.0 - F) * (1.0 - metallic);
             ambient = (kD * diffuseIbl + specularIbl) * frame.envScale.rgb;
+            diffuseLight += kD * diffuseIbl * frame.envScale.rgb * ao;
         }
     } else {
         ambient = frame.ambient.rgb * albedo;  // the old behaviour, unchanged
+        diffuseLight += ambient * ao;
     }
     ambient *= ao;  // occlusion scales the IBL (or ambient) terms, never direct light
 
@@ -295,6 +300,11 @@ vec4 shadeSurface(SurfacePoint s, vec4 base) {
     if (hasTexture(TEX_EMISSIVE)) emissive *= sampleMaterial(emissiveTex, TEX_EMISSIVE, s).rgb;
 
     vec3 color = direct + ambient + emissive;
+    // Blended surfaces leave premultiplied colour (the blend adds dst x (1 - alpha)). glTF's alpha
+    // covers the whole surface; UsdPreviewSurface's opacity scales only the diffuse part ("even a
+    // fully transparent object still receives lighting", its spec: clear glass keeps its
+    // specular), as Storm's previewSurface premultiplies only diffuseColor by opacity.
+    if (alphaMode == 2) color = material.normalEncoding.y != 0 ? color - (1.0 - alpha) * diffuseLight : color * alpha;
     return vec4(clamp(color, vec3(0.0), vec3(65504.0)), alpha);
 }
 

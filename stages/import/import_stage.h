@@ -25,7 +25,7 @@ public:
                 ImportOptions options = {})
         : path_(std::move(path)), layers_(std::move(layers)), options_(std::move(options)) {}
     std::string name() const override { return "Import"; }
-    std::uint32_t version() const override { return 5; }  // 2: typed SceneFacts; 3: MaterialX layers; 4: primvar readers, texture fallbacks; 5: SceneFacts with metersPerUnit, contentHash
+    std::uint32_t version() const override { return 6; }  // 2: typed SceneFacts; 3: MaterialX layers; 4: primvar readers, texture fallbacks; 5: SceneFacts with metersPerUnit, contentHash; 6: specular workflow's own F0
     const std::type_info& outputType() const override { return typeid(scene::Scene); }
     void describe(engine::KeyBuilder& key) const override;
     engine::Value run(const engine::Inputs&, engine::StageContext& ctx) const override;

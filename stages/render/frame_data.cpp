@@ -17,19 +17,21 @@ gpu_layout::MaterialUniforms materialUniforms(const scene::Material& m, int pres
     u.emissive = glm::vec4(m.emissiveFactor * m.emissiveStrength, 0.0f);
     u.params = glm::vec4(m.metallicFactor, m.roughnessFactor, m.normalScale, m.occlusionStrength);
     // Dielectric F0 from the index of refraction (glTF KHR_materials_ior: 1.5 -> 0.04); ior 1
-    // gives F0 = 0, a purely Lambertian dielectric.
+    // gives F0 = 0, a purely Lambertian dielectric. UsdPreviewSurface's specular workflow gives
+    // its specularColor instead (Storm's previewSurface: F0 = specularColor, F90 = 1).
     const float r = (m.ior - 1.0f) / (m.ior + 1.0f);
+    u.dielectricF0 = glm::vec4(m.specularWorkflow ? m.specularColor : glm::vec3(r * r), 0.0f);
     const float mode = m.alphaMode == scene::AlphaMode::Mask    ? 1.0f
                        : m.alphaMode == scene::AlphaMode::Blend ? 2.0f
                                                                 : 0.0f;
-    u.alpha = glm::vec4(m.alphaCutoff, mode, r * r, 0.0f);
+    u.alpha = glm::vec4(m.alphaCutoff, mode, 0.0f, 0.0f);
     auto channelOr = [](int c, int fallback) { return c >= 0 && c <= 3 ? c : fallback; };
     u.textures = glm::ivec4(present, channelOr(m.metallicTexture.channel, 0), channelOr(m.roughnessTexture.channel, 0),
                             channelOr(m.occlusionTexture.channel, 0));
     // glTF normal maps store n * 0.5 + 0.5 with scale 1 / bias 0; USD authors scale 2 / bias -1
     // so that the texture already reads -1..1.
     const bool defaultScaleBias = m.normalTexture.scale == glm::vec4(1.0f) && m.normalTexture.bias == glm::vec4(0.0f);
-    u.normalEncoding = glm::ivec4(defaultScaleBias ? 1 : 0, 0, 0, 0);
+    u.normalEncoding = glm::ivec4(defaultScaleBias ? 1 : 0, m.specularThroughOpacity ? 1 : 0, 0, 0);
     auto refs = materialTextureRefs(m);
     for (int slot = 0; slot < RENDER_TEXTURE_COUNT; ++slot) {
         const scene::TextureTransform& t = refs[slot]->transform;

@@ -260,9 +260,10 @@ VkPipeline RenderPipelines::buildColor(bool blended, bool backgroundPass, int fe
     ba.colorWriteMask =
         VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
     if (blended) {
-        // Straight alpha in, premultiplied in the target: colour = a*src + (1-a)*dst, alpha "over".
+        // Premultiplied in (shading.glsl scales what the alpha covers) and in the target:
+        // colour = src + (1-a)*dst, alpha "over".
         ba.blendEnable = VK_TRUE;
-        ba.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
+        ba.srcColorBlendFactor = VK_BLEND_FACTOR_ONE;
         ba.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
         ba.colorBlendOp = VK_BLEND_OP_ADD;
         ba.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;

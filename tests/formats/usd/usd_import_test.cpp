@@ -159,21 +159,16 @@ TEST(usdImport, PreviewSurfaceAndTextures) {
     EXPECT_EQ(t.alphaMode, scene::AlphaMode::Mask);
     EXPECT_FLOAT_EQ(t.alphaCutoff, 0.5f);
 
-    // useSpecularWorkflow = 1: near-black diffuse with a gold specular colour becomes a metal.
+    // useSpecularWorkflow = 1, as Storm shades it: diffuseColor stays the base colour of a
+    // non-metal whose F0 is specularColor.
     int swIndex = materialNamed(s, "/World/Looks/SpecularWorkflow");
     ASSERT_GE(swIndex, 0);
-    EXPECT_GT(s.materials[swIndex].metallicFactor, 0.9f);
-    EXPECT_NEAR(s.materials[swIndex].baseColorFactor.r, 0.9f, 0.05f);
-}
-
-TEST(usdImport, SpecularWorkflowConversion) {
-    glm::vec3 base;
-    float metallic = -1;
-    specularToMetallic(glm::vec3(0.5f), glm::vec3(0.04f), base, metallic);
-    EXPECT_NEAR(metallic, 0.0f, 1e-3f);  // a dielectric stays dielectric
-    specularToMetallic(glm::vec3(0.0f), glm::vec3(0.9f, 0.8f, 0.3f), base, metallic);
-    EXPECT_GT(metallic, 0.9f);  // black diffuse + coloured specular is a metal
-    EXPECT_NEAR(base.r, 0.9f, 0.05f);
+    const scene::Material& sw = s.materials[swIndex];
+    EXPECT_TRUE(sw.specularWorkflow);
+    EXPECT_FLOAT_EQ(sw.metallicFactor, 0.0f);
+    EXPECT_EQ(glm::vec3(sw.baseColorFactor), glm::vec3(0.02f));
+    EXPECT_EQ(sw.specularColor, glm::vec3(0.9f, 0.8f, 0.3f));
+    EXPECT_FALSE(s.materials[materialNamed(s, "/World/Looks/Plastic")].specularWorkflow);
 }
 
 TEST(usdImport, CameraAndLights) {

@@ -72,6 +72,7 @@ TEST(usdMtlxShading, StandardSurfaceDefaultsAndInputs) {
     EXPECT_NEAR(m.baseColorFactor.b, 0.3f, 1e-6);
     EXPECT_NEAR(m.baseColorFactor.a, 0.5f, 1e-6);
     EXPECT_EQ(m.alphaMode, scene::AlphaMode::Blend);
+    EXPECT_FALSE(m.specularThroughOpacity);  // MaterialX opacity is coverage: it hides all
     EXPECT_EQ(m.metallicFactor, 1.0f);
     EXPECT_NEAR(m.roughnessFactor, 0.35f, 1e-6);
     EXPECT_NEAR(m.emissiveFactor.r, 2.0f, 1e-6);

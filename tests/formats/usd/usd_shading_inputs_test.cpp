@@ -126,6 +126,37 @@ def Sphere "Bare" ( prepend apiSchemas = ["MaterialBindingAPI"] ) { rel material
     EXPECT_NEAR(bare->displayColor.values.at(0).g, 0.2f, 1e-6);
 }
 
+// UsdPreviewSurface's opacity scales the diffuse only ("even a fully transparent object still
+// receives lighting", its spec; Storm): opacity 0 is still a blended, specular surface.
+TEST(usdShadingInputs, PreviewSurfaceOpacityKeepsTheSpecular) {
+    scene::Scene s = importText(R"(#usda 1.0
+def Material "Glass" {
+    token outputs:surface.connect = </Glass/S.outputs:surface>
+    def Shader "S" {
+        uniform token info:id = "UsdPreviewSurface"
+        float inputs:opacity = 0
+        token outputs:surface
+    }
+}
+def Material "Solid" {
+    token outputs:surface.connect = </Solid/S.outputs:surface>
+    def Shader "S" {
+        uniform token info:id = "UsdPreviewSurface"
+        token outputs:surface
+    }
+}
+def Sphere "A" ( prepend apiSchemas = ["MaterialBindingAPI"] ) { rel material:binding = </Glass> }
+def Sphere "B" ( prepend apiSchemas = ["MaterialBindingAPI"] ) { rel material:binding = </Solid> }
+)");
+    ASSERT_EQ(s.materials.size(), 2u);
+    for (const scene::Material& m : s.materials) {
+        const bool glass = m.name == "/Glass";
+        EXPECT_EQ(m.alphaMode, glass ? scene::AlphaMode::Blend : scene::AlphaMode::Opaque) << m.name;
+        EXPECT_EQ(m.specularThroughOpacity, glass) << m.name;
+        EXPECT_EQ(m.baseColorFactor.a, glass ? 0.0f : 1.0f) << m.name;
+    }
+}
+
 TEST(usdShadingInputs, UsdLuxNormalizeIsRead) {
     scene::Scene s = importText(R"(#usda 1.0
 def SphereLight "A" { bool inputs:normalize = 1
