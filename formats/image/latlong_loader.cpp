@@ -1,5 +1,6 @@
 #include "formats/image/latlong_loader.h"
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 
@@ -13,6 +14,8 @@ namespace heliograph::image {
 namespace {
 
 constexpr int kChannels = 4;
+
+float srgbToLinear(float v) { return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f); }
 
 // Everything that can be refused from the header alone, before any pixel memory exists.
 void checkHeader(const std::string& file, const OIIO::ImageSpec& spec, const LoadLimits& limits) {
@@ -49,7 +52,11 @@ LatLongImage loadLatLong(const std::filesystem::path& path, const LoadLimits& li
     detail::readPixels(*in, path, 0, colourChannels, image.pixels.data(),
                        static_cast<OIIO::stride_t>(kChannels * sizeof(float)));
     const int orientation = detail::orientationOf(spec);
+    const bool srgb = colourChannels == 3 && spec.format == OIIO::TypeDesc::UINT8;
     in->close();
+    if (srgb)
+        for (std::size_t i = 0; i < image.pixels.size(); i += kChannels)
+            for (int c = 0; c < 3; ++c) image.pixels[i + c] = srgbToLinear(image.pixels[i + c]);
     reorientToNormal(image, orientation);
 
     // Repair before replicating grey, so each float of the file is counted once.

@@ -21,7 +21,9 @@ struct LatLongImage {
 // limits: largest image accepted, checked against the header before pixels are allocated.
 // Throws InputError (one line, naming the file) for an unreadable, corrupt or truncated file, a
 // zero-sized or oversized image, or one that is not exactly 2:1. One channel is grey (copied to
-// RGB), two are grey + alpha, three or more give RGB; any alpha in the file is ignored.
+// RGB), two are grey + alpha, three or more give RGB; any alpha in the file is ignored. An 8-bit
+// colour image (PNG, JPEG) holds sRGB-encoded values and is decoded to linear, as Storm's
+// HioImage reads a DomeLight's 8-bit texture; float and 16-bit files are taken as linear.
 LatLongImage loadLatLong(const std::filesystem::path& path, const LoadLimits& limits = {});
 
 }  // namespace heliograph::image

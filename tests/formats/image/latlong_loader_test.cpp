@@ -132,5 +132,25 @@ TEST(LatLongLoader, AlphaInTheFileIsIgnored) {
     for (int x = 0; x < 8; ++x) expectRgba(loaded.image, x, 2, float(x), float(x + 1), float(x + 2), 0.0f);
 }
 
+// An 8-bit colour PNG holds sRGB-encoded values (HioImage reads a DomeLight's so): decoded with
+// the sRGB curve, checked at its closed form (IEC 61966-2-1); 8-bit grey is taken as it is.
+TEST(LatLongLoader, EightBitColourIsDecodedFromSrgb) {
+    const auto dir = heliograph::test::scratchDir();
+    const std::vector<std::uint8_t> rgb = {0, 10, 128, 239, 255, 64};
+    writePng(dir / "srgb.png", rgb, 2, 1, 3);
+    LatLongImage loaded = loadLatLong(dir / "srgb.png");
+    auto decode = [](int byte) {
+        const double v = byte / 255.0;
+        return float(v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4));
+    };
+    expectRgba(loaded.image, 0, 0, decode(0), decode(10), decode(128), 1e-6f);
+    expectRgba(loaded.image, 1, 0, decode(239), decode(255), decode(64), 1e-6f);
+    EXPECT_NEAR(loaded.image.at(1, 0, 0), 0.8632f, 1e-4f);  // Storm's dome sky: 239 reads 220
+
+    writePng(dir / "grey.png", {128, 255}, 2, 1, 1);
+    LatLongImage grey = loadLatLong(dir / "grey.png");
+    expectRgba(grey.image, 0, 0, 128 / 255.0f, 128 / 255.0f, 128 / 255.0f, 1e-6f);
+}
+
 }  // namespace
 }  // namespace heliograph::image
