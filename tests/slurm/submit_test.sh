@@ -46,12 +46,15 @@ assert envs == ["broken.hdr", "dusk.hdr", "studio.hdr"], envs
 assert set(m["jobs"]) == {"bake", "scenes", "publish"}, m["jobs"]
 PY
 scenes=$(job "$tmp/sub1.json" scenes)
-# spheres is task 5: kill it once its log shows a finished stage (the run is under way).
-for _ in $(seq 600); do
-    grep -q "heliograph: ran" "$folder1/logs/scenes-5.log" 2>/dev/null && break
+# spheres is task 5: kill it once its log shows a stage that ran (a JSON progress line of
+# `run --json`: the run is under way). With --array-max 1 the tasks before it run first, so on a
+# loaded machine this can take minutes: wait up to 10 (the test's timeout is what bounds it).
+ran='"status":"ran"'
+for _ in $(seq 6000); do
+    grep -q "$ran" "$folder1/logs/scenes-5.log" 2>/dev/null && break
     sleep 0.1
 done
-grep -q "heliograph: ran" "$folder1/logs/scenes-5.log" || fail "task 5 never started"
+grep -q "$ran" "$folder1/logs/scenes-5.log" || fail "task 5 never started"
 scancel "${scenes}_5"
 wait_jobs $(jobs_of "$tmp/sub1.json")
 [ ! -f "$folder1/results/task-5.json" ] || fail "the killed task wrote a result (killed too late?)"
