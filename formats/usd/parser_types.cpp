@@ -1,4 +1,5 @@
 #include "formats/usd/parser_types.h"
+#include "pipeline/core/edit_distance.h"
 
 #include <fmt/format.h>
 
@@ -36,20 +37,6 @@ constexpr ValueType kValueTypes[] = {
 };
 // clang-format on
 
-std::size_t editDistance(std::string_view a, std::string_view b) {
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        std::size_t diag = row[0];
-        row[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            std::size_t up = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-            diag = up;
-        }
-    }
-    return row[b.size()];
-}
 }  // namespace
 
 const ValueType* findValueType(std::string_view base) {

@@ -9,12 +9,6 @@
 
 namespace heliograph::cli {
 
-struct TurntableArgs;
-void addTurntableOptions(CLI::App& cmd, TurntableArgs& a);
-turntable::TurntableOptions turntableOptions(const TurntableArgs& a, bool plan, engine::Progress* progress);
-std::shared_ptr<TurntableArgs> makeTurntableArgs();
-bool turntableJson(const TurntableArgs& a);
-
 Command registerPlan(CLI::App& app) {
     auto* cmd = app.add_subcommand("plan", "show what 'run' would run, what is cached and what is left out, and why");
     auto a = makeTurntableArgs();

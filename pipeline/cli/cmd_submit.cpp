@@ -19,12 +19,6 @@
 
 namespace heliograph::cli {
 
-struct TurntableArgs;
-void addTurntableOptions(CLI::App& cmd, TurntableArgs& a);
-turntable::TurntableOptions turntableOptions(const TurntableArgs& a, bool plan, engine::Progress* progress);
-std::shared_ptr<TurntableArgs> makeTurntableArgs();
-bool turntableJson(const TurntableArgs& a);
-
 namespace {
 namespace fs = std::filesystem;
 

@@ -10,6 +10,12 @@
 namespace heliograph::gpu {
 class Device;
 }
+namespace heliograph::engine {
+class Progress;
+}
+namespace heliograph::turntable {
+struct TurntableOptions;
+}
 
 namespace heliograph::cli {
 
@@ -24,6 +30,13 @@ void addGpuOptions(CLI::App& cmd, GpuOptions& options);
 // The exit status of a GPU command that got this far: 1 if the validation layers reported errors
 // (printed once on stderr), else 0.
 int gpuExitStatus(const gpu::Device& device);
+
+// The options run, plan and submit share (defined in cmd_run.cpp, where run parses them).
+struct TurntableArgs;
+std::shared_ptr<TurntableArgs> makeTurntableArgs();
+void addTurntableOptions(CLI::App& cmd, TurntableArgs& a);
+turntable::TurntableOptions turntableOptions(const TurntableArgs& a, bool plan, engine::Progress* progress);
+bool turntableJson(const TurntableArgs& a);
 
 Command registerBake(CLI::App& app);
 Command registerDoctor(CLI::App& app);

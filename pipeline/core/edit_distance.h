@@ -4,11 +4,12 @@
 
 #include <cstddef>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace heliograph {
 
-std::size_t editDistance(const std::string& a, const std::string& b);
+std::size_t editDistance(std::string_view a, std::string_view b);
 
 // The name in `known` nearest to `name` within `maxDistance` edits ("" when none is).
 std::string nearestName(const std::string& name, const std::vector<std::string>& known, std::size_t maxDistance = 2);
