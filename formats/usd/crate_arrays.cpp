@@ -77,13 +77,18 @@ void readRaw(CrateCursor& at, const CrateNumeric& n, std::uint64_t count, std::v
 }
 
 // An int, uint, int64 or uint64 array in the integer coding.
+// The count is only trusted once the decoder has bounded it by the compressed size (a corrupt
+// count must not reach reserve: the fuzzer found one asking for 2^59 doubles).
 void readCodedIntegers(CrateCursor& at, CrateScalar s, std::uint64_t count, std::vector<double>& out) {
-    out.reserve(count);
     if (s == CrateScalar::Int32 || s == CrateScalar::UInt32) {
-        for (std::uint32_t x : readCompressedInts32(at, count, "compressed integer array"))
+        const std::vector<std::uint32_t> xs = readCompressedInts32(at, count, "compressed integer array");
+        out.reserve(xs.size());
+        for (std::uint32_t x : xs)
             out.push_back(s == CrateScalar::Int32 ? static_cast<double>(static_cast<std::int32_t>(x)) : x);
     } else {
-        for (std::uint64_t x : readCompressedInts64(at, count, "compressed integer array"))
+        const std::vector<std::uint64_t> xs = readCompressedInts64(at, count, "compressed integer array");
+        out.reserve(xs.size());
+        for (std::uint64_t x : xs)
             out.push_back(s == CrateScalar::Int64 ? static_cast<double>(static_cast<std::int64_t>(x))
                                                   : static_cast<double>(x));
     }
