@@ -18,7 +18,7 @@ struct Context {
     const tinygltf::Model* model = nullptr;
     scene::Scene* scene = nullptr;
     std::map<int, std::vector<std::uint8_t>> embeddedImages;  // image index → encoded bytes
-    std::filesystem::path assetRoot;  // external files must resolve inside it
+    std::vector<std::filesystem::path> assetRoots;  // external files must resolve inside one of them
     bool allowOutsideRoot = false;
 };
 

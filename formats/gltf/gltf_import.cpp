@@ -117,15 +117,24 @@ struct RootedFs {
     std::string refused;  // the first path refused, for the error message
 };
 
+std::string rootsText(const std::vector<std::filesystem::path>& roots) {
+    std::string s;
+    for (const auto& r : roots) s += (s.empty() ? "" : ", ") + std::filesystem::absolute(r).lexically_normal().string();
+    return s;
+}
+
 bool readInsideRoot(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
     auto* fs = static_cast<RootedFs*>(user);
     if (!fs->ctx->allowOutsideRoot) {
         std::filesystem::path p = std::filesystem::weakly_canonical(path);
-        std::filesystem::path root = std::filesystem::weakly_canonical(fs->ctx->assetRoot);
-        auto rel = p.lexically_relative(root);
-        if (rel.empty() || *rel.begin() == "..") {
+        bool inside = false;
+        for (const auto& r : fs->ctx->assetRoots) {
+            auto rel = p.lexically_relative(std::filesystem::weakly_canonical(r));
+            inside = inside || (!rel.empty() && *rel.begin() != "..");
+        }
+        if (!inside) {
             if (fs->refused.empty()) fs->refused = path;
-            if (err) *err = "'" + path + "' is outside the asset root " + root.string();
+            if (err) *err = "'" + path + "' is outside the asset root";
             return false;
         }
     }
@@ -185,7 +194,8 @@ void load(Context& ctx, tinygltf::Model& model) {
         fail(ctx, std::string("not a readable glTF file: ") + e.what());
     }
     if (!rooted.refused.empty())
-        fail(ctx, "'" + rooted.refused + "' is outside the asset root (use --allow-outside-root to read it)");
+        fail(ctx, "'" + rooted.refused + "' is outside the asset root " + rootsText(ctx.assetRoots) +
+                      " (--asset-root DIR widens the root; --allow-outside-root reads it anyway)");
     if (!ok) fail(ctx, "not a readable glTF file: " + firstLines(err.empty() ? warnText : err));
     std::istringstream lines(warnText);
     for (std::string line; std::getline(lines, line);)
@@ -472,8 +482,8 @@ scene::Scene importGltf(const std::filesystem::path& path, const GltfOptions& op
     Context ctx;
     ctx.file = path;
     ctx.scene = &out;
-    ctx.assetRoot = options.assetRoot.empty() ? std::filesystem::absolute(path).parent_path()
-                                              : std::filesystem::path(options.assetRoot);
+    for (const auto& r : options.assetRoots) ctx.assetRoots.emplace_back(r);
+    if (ctx.assetRoots.empty()) ctx.assetRoots.push_back(std::filesystem::absolute(path).parent_path());
     ctx.allowOutsideRoot = options.allowOutsideRoot;
     tinygltf::Model model;
     ctx.model = &model;

@@ -13,9 +13,9 @@ namespace heliograph::gltf {
 // cameras placed by their nodes. upAxis Y, metersPerUnit 1. Every accessor is bounds-checked:
 // malformed files throw InputError naming the file, never read out of range.
 struct GltfOptions {
-    // External buffers and images must resolve inside this directory (default: the file's own);
-    // one outside is refused (InputError) unless allowOutsideRoot (--allow-outside-root).
-    std::string assetRoot;
+    // External buffers and images must resolve inside one of these directories (none: the file's
+    // own); one outside is refused (InputError) unless allowOutsideRoot (--allow-outside-root).
+    std::vector<std::string> assetRoots;
     bool allowOutsideRoot = false;
 };
 

@@ -34,6 +34,7 @@ add_library(heliograph_usd STATIC
   pcp_names.cpp
   stage.cpp
   stage_query.cpp
+  stage_variants.cpp
   xform.cpp
   gprims.cpp
   attributes.cpp

@@ -1,5 +1,7 @@
 #include "formats/usd/asset_resolver.h"
 
+#include <fmt/format.h>
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -7,6 +9,12 @@
 namespace fs = std::filesystem;
 
 namespace heliograph::usd {
+
+std::string outsideRootMessage(const std::string& authored, const std::string& resolved, const std::string& root) {
+    return fmt::format("asset path @{}@ resolves to {}, outside the asset root {} (--asset-root DIR widens the root; "
+                       "--allow-outside-root reads it anyway)",
+                       authored, fs::absolute(resolved).lexically_normal().string(), root);
+}
 
 bool splitPackagePath(const std::string& id, std::string& package, std::string& member) {
     if (id.empty() || id.back() != ']') return false;
@@ -37,17 +45,29 @@ std::string AssetResolver::resolve(const std::string& authored, const std::strin
     return (base / p).lexically_normal().string();
 }
 
-void AssetResolver::setRoot(const std::string& directory, bool allowOutside) {
-    root_ = directory.empty() ? std::string() : fs::absolute(directory).lexically_normal().string();
-    allowOutside_ = allowOutside || root_.empty();
+void AssetResolver::setRoots(const std::vector<std::string>& directories, bool allowOutside) {
+    roots_.clear();
+    for (const auto& d : directories)
+        if (!d.empty()) roots_.push_back(fs::absolute(d).lexically_normal().string());
+    allowOutside_ = allowOutside || roots_.empty();
+}
+
+std::string AssetResolver::root() const {
+    std::string s;
+    for (const auto& r : roots_) s += (s.empty() ? "" : ", ") + r;
+    return s;
 }
 
 bool AssetResolver::withinRoot(const std::string& resolved) const {
     if (allowOutside_) return true;
     std::string pkg, member;
     fs::path file = splitPackagePath(resolved, pkg, member) ? fs::path(pkg) : fs::path(resolved);
-    fs::path rel = fs::absolute(file).lexically_normal().lexically_relative(root_);
-    return !rel.empty() && *rel.begin() != "..";
+    file = fs::absolute(file).lexically_normal();
+    for (const auto& root : roots_) {
+        fs::path rel = file.lexically_relative(root);
+        if (!rel.empty() && *rel.begin() != "..") return true;
+    }
+    return false;
 }
 
 std::shared_ptr<const UsdzPackage> AssetResolver::package(const std::string& path) {

@@ -10,11 +10,15 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace heliograph::usd {
 
 // Splits "pkg.usdz[inner]" into package and member; false for plain paths.
 bool splitPackagePath(const std::string& id, std::string& package, std::string& member);
+
+// The error for an asset outside the root: where it resolves, the root, and the two ways out.
+std::string outsideRootMessage(const std::string& authored, const std::string& resolved, const std::string& root);
 
 class AssetResolver {
 public:
@@ -30,16 +34,18 @@ public:
     // Opens the package at `path` (cached).
     std::shared_ptr<const UsdzPackage> package(const std::string& path);
 
-    // directory:    the asset root; empty = no rule (everything is within it).
-    // allowOutside: --allow-outside-root: keep the root for messages but refuse nothing.
-    void setRoot(const std::string& directory, bool allowOutside);
-    const std::string& root() const { return root_; }
-    // Whether `resolved` (a plain path or a package member) lies inside the root. The test is
+    // directories:  the asset roots (--asset-root, repeatable): an asset inside any of them is
+    //               inside; none = no rule (everything is within).
+    // allowOutside: --allow-outside-root: keep the roots for messages but refuse nothing.
+    void setRoots(const std::vector<std::string>& directories, bool allowOutside);
+    // The roots as a message names them ("/a" or "/a, /b").
+    std::string root() const;
+    // Whether `resolved` (a plain path or a package member) lies inside a root. The test is
     // lexical, on absolute normalised paths: ".." that climbs above the root is outside.
     bool withinRoot(const std::string& resolved) const;
 
 private:
-    std::string root_;
+    std::vector<std::string> roots_;
     bool allowOutside_ = true;
     std::map<std::string, std::shared_ptr<const UsdzPackage>> packages_;
 };

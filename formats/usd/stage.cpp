@@ -30,11 +30,6 @@ std::string lower(std::string s) {
     for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     return s;
 }
-std::string outsideRootMessage(const std::string& authored, const std::string& resolved, const std::string& root) {
-    return fmt::format(
-        "asset path @{}@ resolves to {}, outside the asset root {} (--allow-outside-root reads it anyway)", authored,
-        fs::absolute(resolved).lexically_normal().string(), root);
-}
 }  // namespace
 
 std::shared_ptr<Layer> readLayer(const std::string& resolved, AssetResolver& resolver) {
@@ -172,8 +167,10 @@ std::unique_ptr<Stage> Stage::open(const std::string& rootPath, const StageOptio
     stage->composer_ = std::make_unique<Composer>(*stage);
     Composer& c = *stage->composer_;
     std::string path = fs::path(rootPath).lexically_normal().string();
-    stage->resolver_.setRoot(options.assetRoot.empty() ? fs::absolute(path).parent_path().string() : options.assetRoot,
-                             options.allowOutsideRoot);
+    stage->resolver_.setRoots(options.assetRoots.empty()
+                                  ? std::vector<std::string>{fs::absolute(path).parent_path().string()}
+                                  : options.assetRoots,
+                              options.allowOutsideRoot);
     std::error_code ec;
     if (!fs::exists(path, ec) || fs::is_directory(path, ec))
         throw InputError(path, "cannot open layer: file not found");
@@ -224,6 +221,7 @@ std::unique_ptr<Stage> Stage::open(const std::string& rootPath, const StageOptio
     for (auto& w : stage->warnings_)
         if (seen.insert(w).second) unique.push_back(std::move(w));
     stage->warnings_ = std::move(unique);
+    checkVariantSelections(*stage, options.variantSelections, path);
     return stage;
 }
 

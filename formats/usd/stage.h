@@ -28,9 +28,10 @@ struct StageOptions {
     std::map<std::string, std::vector<std::string>> variantFallbacks;
     // A session layer, stronger than the root layer stack (--session-layer FILE).
     std::string sessionLayer;
-    // Layers and textures must resolve inside this directory (default: the root layer's, or the
-    // package's for .usdz); one outside is an InputError at the arc or attribute that named it.
-    std::string assetRoot;
+    // Layers and textures must resolve inside one of these directories (none: the root layer's,
+    // or the package's for .usdz); one outside is an InputError at the arc or attribute that
+    // named it.
+    std::vector<std::string> assetRoots;
     bool allowOutsideRoot = false;  // --allow-outside-root: read them anyway
     // Which prims load their payloads (by prim path); null loads every payload.
     std::function<bool(const SdfPath&)> loadPayload;
@@ -141,5 +142,10 @@ private:
 // Reads one layer file (or package root): binary crate when its first bytes say PXR-USDC, usda
 // text otherwise. Throws InputError.
 std::shared_ptr<Layer> readLayer(const std::string& resolvedPath, AssetResolver& resolver);
+
+// Refuses (InputError naming `file`, with a "did you mean") a --variant selection of a set no
+// composed prim has, or of a variant its set does not offer.
+void checkVariantSelections(const Stage& stage, const std::map<std::string, std::string>& selections,
+                            const std::string& file);
 
 }  // namespace heliograph::usd

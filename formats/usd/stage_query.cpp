@@ -14,12 +14,6 @@ namespace fs = std::filesystem;
 namespace heliograph::usd {
 
 namespace {
-std::string outsideRootMessage(const std::string& authored, const std::string& resolved, const std::string& root) {
-    return fmt::format(
-        "asset path @{}@ resolves to {}, outside the asset root {} (--allow-outside-root reads it anyway)", authored,
-        fs::absolute(resolved).lexically_normal().string(), root);
-}
-
 // Where `value` (a field of some spec in `layer`) was authored; no line when it is not found
 // (a time sample, say).
 SourceLocation fieldLocation(const Layer& layer, const Value& value) {

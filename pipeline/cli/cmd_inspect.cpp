@@ -19,11 +19,7 @@ namespace {
 struct InspectArgs {
     std::string file;
     std::string complexity = "low";
-    std::vector<std::string> variants;
-    std::vector<std::string> variantFallbacks;
-    std::string sessionLayer;
-    std::string assetRoot;
-    bool allowOutsideRoot = false;
+    SceneReadArgs read;
     bool json = false;
 };
 
@@ -57,28 +53,10 @@ Command registerInspect(CLI::App& app) {
     cmd->add_option("file", a->file, "scene file (.usda .usd .usdz .sdf .gltf .glb)")->required();
     cmd->add_option("--complexity", a->complexity, "subdivision level for the refined counts: low|medium|high|veryhigh")
         ->check(CLI::IsMember({"low", "medium", "high", "veryhigh"}));
-    cmd->add_option("--variant", a->variants, "variant selection SET=NAME (repeatable)");
-    cmd->add_option("--variant-fallback", a->variantFallbacks,
-                    "for variant set SET with no selection, the first of NAME,... it has: SET=NAME[,NAME...] "
-                    "(repeatable; default none, as OpenUSD)");
-    cmd->add_option("--session-layer", a->sessionLayer, "USD layer composed over the scene's layers (a session layer)");
-    cmd->add_option("--asset-root", a->assetRoot,
-                    "directory every USD layer and texture must resolve inside (default: the scene file's)");
-    cmd->add_flag("--allow-outside-root", a->allowOutsideRoot, "read USD and glTF assets that resolve outside the asset root");
+    addSceneReadOptions(*cmd, a->read);
     cmd->add_flag("--json", a->json, "print one JSON document");
     return [a]() {
-        import::ImportOptions options;
-        for (const auto& v : a->variants) {
-            auto [set, sel] = import::parseVariantSelection(v, "--variant");
-            options.variantSelections[set] = sel;
-        }
-        for (const auto& v : a->variantFallbacks) {
-            auto [set, names] = import::parseVariantFallback(v, "--variant-fallback");
-            options.variantFallbacks[set] = names;
-        }
-        options.sessionLayer = a->sessionLayer;
-        options.assetRoot = a->assetRoot;
-        options.allowOutsideRoot = a->allowOutsideRoot;
+        import::ImportOptions options = importOptions(a->read, a->file);
         int level = subdivide::complexityLevel(a->complexity);
         nlohmann::json out;
         if (import::sceneFormat(a->file) == import::SceneFormat::Usd) {

@@ -36,9 +36,7 @@ struct RenderArgs {
     std::string shading = "multiscatter";
     std::string complexity = "low";
     std::string cache;
-    std::vector<std::string> variants;          // USD --variant SET=NAME
-    std::vector<std::string> variantFallbacks;  // USD --variant-fallback SET=NAME[,NAME...]
-    std::string sessionLayer;                   // USD --session-layer FILE
+    SceneReadArgs read;  // --variant, --variant-fallback, --session-layer, --asset-root
     std::string video, ocio, display, view;     // --video, --ocio, --display, --view
     double fps = 0;
     bool thumbnails = false;
@@ -118,15 +116,7 @@ turntable::SceneRenderRequest renderRequest(const RenderArgs& a) {
     if (a.keyLightOn && a.keyLightOff) throw InputError("render", "give at most one of --key-light and --no-key-light");
     turntable::SceneRenderRequest rq;
     rq.scene = a.scene;
-    for (const auto& v : a.variants) {
-        auto [set, sel] = import::parseVariantSelection(v, "--variant");
-        rq.importOptions.variantSelections[set] = sel;
-    }
-    for (const auto& v : a.variantFallbacks) {
-        auto [set, names] = import::parseVariantFallback(v, "--variant-fallback");
-        rq.importOptions.variantFallbacks[set] = names;
-    }
-    rq.importOptions.sessionLayer = a.sessionLayer;
+    rq.importOptions = importOptions(a.read, a.scene);
     // run's defaults (turntable_config.h), but for the frame count, size and complexity.
     turntable::TurntableConfig& c = rq.config;
     c = turntable::turntableDefaults();
@@ -267,10 +257,7 @@ Command registerRender(CLI::App& app) {
     cmd->add_option("--view", a->view, "OCIO view (default: the config's; built-in: Neutral | ACES fitted | Raw)");
     cmd->add_flag("--json", a->json, "print a JSON summary with per-frame GPU times (progress: JSON lines on stderr)");
     cmd->add_option("--cache", a->cache, "artifact cache directory (default $XDG_CACHE_HOME/heliograph)");
-    cmd->add_option("--variant", a->variants, "USD variant selection SET=NAME (repeatable)");
-    cmd->add_option("--variant-fallback", a->variantFallbacks,
-                    "USD variant fallback SET=NAME[,NAME...] for sets with no selection (repeatable; default none)");
-    cmd->add_option("--session-layer", a->sessionLayer, "USD layer composed over the scene's layers (a session layer)");
+    addSceneReadOptions(*cmd, a->read);
     cmd->add_flag("--force", a->force, "replace the output directory even if it holds files Heliograph did not write");
     addGpuOptions(*cmd, a->gpu);
 

@@ -23,6 +23,7 @@ struct TurntableArgs {
     bool thumbnails = false;
     bool prune = false;
     bool json = false;
+    AssetRootArgs root;
     GpuOptions gpu;
 };
 
@@ -60,6 +61,7 @@ void addTurntableOptions(CLI::App& cmd, TurntableArgs& a) {
     cmd.add_option("--view", a.view, "OCIO view (default: the config's; built-in: Neutral | ACES fitted | Raw)");
     cmd.add_flag("--prune", a.prune,
                  "remove the outputs in OUT of scenes that are no longer in DIR (default: keep and list them)");
+    addAssetRootOptions(cmd, a.root, "heliograph.json's asset_root, else DIR");
     cmd.add_flag("--json", a.json, "print the report (report.json) to stdout, and progress as JSON lines on stderr");
     addGpuOptions(cmd, a.gpu);
 }
@@ -87,6 +89,8 @@ turntable::TurntableOptions turntableOptions(const TurntableArgs& a, bool plan, 
     o.display = a.display;
     o.view = a.view;
     o.plan = plan;
+    for (const auto& r : checkedAssetRoots(a.root.roots, "--asset-root")) o.assetRoots.emplace_back(r);
+    o.allowOutsideRoot = a.root.allowOutside;
     o.device = {a.gpu.device, a.gpu.validation};
     o.progress = progress;
     return o;

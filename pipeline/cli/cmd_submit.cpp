@@ -44,7 +44,7 @@ std::vector<std::string> forwardedRunArgs(const SubmitArgs& s) {
         }
         for (const auto& r : o->results()) {
             args.push_back(flag);
-            args.push_back(flag == "--env" ? fs::absolute(r).lexically_normal().string() : r);
+            args.push_back(flag == "--env" || flag == "--asset-root" ? fs::absolute(r).lexically_normal().string() : r);
         }
     }
     return args;

@@ -250,6 +250,20 @@ TurntableConfig loadTurntableConfig(const fs::path& dir) {
              fs::path f = text(r, v, k);
              c.displayRequest.ocio = f == "builtin" || f.is_absolute() ? f.string() : (dir / f).lexically_normal().string();
          }},
+        {"asset_root",
+         [&](const json& v, const std::string& k) {
+             // One directory or a list of them, relative to DIR: the roots --asset-root gives.
+             std::vector<json> items = v.is_array() ? v.get<std::vector<json>>() : std::vector<json>{v};
+             if (items.empty()) r.fail(k, "expected a directory or a list of directories, got []");
+             c.assetRoots.clear();
+             for (const auto& item : items) {
+                 fs::path f = text(r, item, k);
+                 fs::path d = (f.is_relative() ? dir / f : f).lexically_normal();
+                 std::error_code ec;
+                 if (!fs::is_directory(d, ec)) r.fail(k, d.string() + ": no such directory");
+                 c.assetRoots.push_back(fs::absolute(d).lexically_normal());
+             }
+         }},
         {"display", [&](const json& v, const std::string& k) { c.displayRequest.display = text(r, v, k); }},
         {"view", [&](const json& v, const std::string& k) { c.displayRequest.view = text(r, v, k); }},
         {"environment", [&](const json& v, const std::string&) { readEnvironment(r, v, c, dir); }},

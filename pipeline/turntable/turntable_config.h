@@ -17,6 +17,8 @@
 //     "video": "mp4|webm|gif|none",            turntable.<ext> per scene (default none)
 //     "thumbnails": false,                     thumbnails/, cards/, <name>_thumbnail.usda (USD scenes)
 //     "ocio": "config.ocio" | "builtin", "display": "sRGB", "view": "Neutral"   (formats/colour)
+//     "asset_root": "../.." | ["..", "/studio/lib"]   where layers and textures may resolve
+//                                              (relative to DIR; default DIR; --asset-root wins)
 //   }
 #pragma once
 
@@ -30,6 +32,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace heliograph::turntable {
 
@@ -60,6 +63,8 @@ struct TurntableConfig {
     bool thumbnails = false;  // RenderThumbnails, for USD scenes
     colour::DisplayRequest displayRequest;  // --ocio / --display / --view, or heliograph.json's
     colour::DisplayTransform display;       // what they name, once resolveDisplay() ran
+    // heliograph.json's asset_root, absolute (empty: DIR); --asset-root replaces it.
+    std::vector<std::filesystem::path> assetRoots;
 };
 
 // Resolves c.displayRequest against $OCIO into c.display (InputError naming the flag or config

@@ -89,14 +89,26 @@ TurntableConfig runConfig(const TurntableOptions& o) {
 
 // Phase 1: every scene's Import node, and its facts: from the cache's summary when it holds
 // one, else imported (CPU, in parallel).
-std::vector<SceneWork> importScenes(const std::vector<DiscoveredScene>& scenes, engine::Graph& graph,
-                                    engine::Executor& ex, engine::FileIndex& index, int jobs) {
+// Where a run's scenes may read: --asset-root, else heliograph.json's asset_root, else DIR (the
+// same root for every scene: a kit's layers reference ../geo and ../materials inside it).
+import::ImportOptions runImportOptions(const TurntableOptions& o, const TurntableConfig& config) {
+    import::ImportOptions options;
+    const auto& roots = o.assetRoots.empty() ? config.assetRoots : o.assetRoots;
+    for (const auto& r : roots) options.assetRoots.push_back(fs::absolute(r).lexically_normal().string());
+    if (options.assetRoots.empty()) options.assetRoots.push_back(fs::absolute(o.dir).lexically_normal().string());
+    options.allowOutsideRoot = o.allowOutsideRoot;
+    return options;
+}
+
+std::vector<SceneWork> importScenes(const std::vector<DiscoveredScene>& scenes, const import::ImportOptions& options,
+                                    engine::Graph& graph, engine::Executor& ex, engine::FileIndex& index, int jobs) {
     std::vector<SceneWork> work;
     for (const auto& s : scenes) {
         SceneWork w;
         w.found = s;
         w.input.path = s.path;
         w.input.stem = s.stem;
+        w.input.options = options;
         for (const auto& [rel, abs] : s.layers) w.input.layers.emplace_back(rel, index.hash(abs));
         for (const auto& m : s.missing) w.input.layers.emplace_back(m, "missing");
         w.import = addImport(graph, w.input);
@@ -284,7 +296,8 @@ TurntableResult runTurntables(const TurntableOptions& o) {
     eo.progress = o.progress;
     engine::Executor ex(graph, cache, gpu, eo);
 
-    std::vector<SceneWork> work = importScenes(o.planAll ? found.scenes : selected, graph, ex, index, eo.jobs);
+    std::vector<SceneWork> work = importScenes(o.planAll ? found.scenes : selected, runImportOptions(o, config), graph, ex,
+                                              index, eo.jobs);
     std::map<std::string, bool> irradianceRead = resolveEnvironments(work, o, config, index);
     if (o.planAll && !o.only.empty()) {  // planned with every scene; only the selected run
         std::set<std::string> keep;

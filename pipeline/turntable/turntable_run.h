@@ -59,6 +59,10 @@ struct TurntableOptions {
     // --bakes-only: build only the selected scenes' environment bakes and BRDF table, publish
     // nothing (a farm's bake task).
     bool bakesOnly = false;
+    // --asset-root (absolute; empty: heliograph.json's asset_root, else dir) and
+    // --allow-outside-root: where every scene's layers, textures and buffers may resolve.
+    std::vector<std::filesystem::path> assetRoots;
+    bool allowOutsideRoot = false;
     gpu::DeviceOptions device;
     engine::Progress* progress = nullptr;
 };

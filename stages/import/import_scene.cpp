@@ -21,12 +21,20 @@ SceneFormat sceneFormat(const fs::path& path) {
     return SceneFormat::Unknown;
 }
 
+std::string defaultAssetRoot(const fs::path& scene) {
+    const fs::path file = fs::absolute(scene).lexically_normal();
+    const fs::path cwd = fs::current_path().lexically_normal();
+    const fs::path rel = file.lexically_relative(cwd);
+    if (!rel.empty() && *rel.begin() != "..") return cwd.string();
+    return file.parent_path().string();
+}
+
 usd::StageOptions usdStageOptions(const ImportOptions& options) {
     usd::StageOptions o;
     o.variantSelections = options.variantSelections;
     o.variantFallbacks = options.variantFallbacks;
     o.sessionLayer = options.sessionLayer;
-    o.assetRoot = options.assetRoot;
+    o.assetRoots = options.assetRoots;
     o.allowOutsideRoot = options.allowOutsideRoot;
     return o;
 }
@@ -58,7 +66,7 @@ scene::Scene importScene(const fs::path& path, const ImportOptions& options) {
         case SceneFormat::Usd:
             return usd::importUsd(path, usdStageOptions(options));
         case SceneFormat::Gltf:
-            return gltf::importGltf(path, {options.assetRoot, options.allowOutsideRoot});
+            return gltf::importGltf(path, {options.assetRoots, options.allowOutsideRoot});
         default:
             throw InputError(path.string(), "not a scene file (expected .usda, .usd, .usdz, .sdf, .gltf or .glb)");
     }

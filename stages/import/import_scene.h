@@ -20,9 +20,16 @@ struct ImportOptions {
     // (OpenUSD's default: none).
     std::map<std::string, std::vector<std::string>> variantFallbacks;
     std::string sessionLayer;  // USD --session-layer FILE: stronger than the scene's layers
-    std::string assetRoot;          // external files must resolve inside it (default: the scene's dir)
+    // External files must resolve inside one of these (--asset-root, repeatable; none: the
+    // scene's directory; the commands fill in their defaults with defaultAssetRoot).
+    std::vector<std::string> assetRoots;
     bool allowOutsideRoot = false;  // --allow-outside-root
 };
+
+// The asset root of a command that reads one scene file (render, inspect): the current directory
+// when the file lies below it (a kit's shot layer reading ../geo and ../materials from where the
+// user stands), else the file's own directory. `run` and `plan` root at the directory they read.
+std::string defaultAssetRoot(const std::filesystem::path& scene);
 
 // The USD stage options these import options stand for.
 usd::StageOptions usdStageOptions(const ImportOptions& options);

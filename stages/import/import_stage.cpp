@@ -23,7 +23,16 @@ void ImportStage::describe(engine::KeyBuilder& key) const {
         key.add("variant-fallback:" + set, joined);
     }
     if (!options_.sessionLayer.empty()) key.add("session-layer", options_.sessionLayer);
-    if (!options_.assetRoot.empty()) key.add("asset-root", options_.assetRoot);
+    // The roots decide only what is refused, but a scene imported once with a wide root must
+    // not come back from the cache under a narrow one. Keyed relative to the scene's directory
+    // (a moved asset tree keeps its keys), and not at all for the default root.
+    const auto sceneDir = std::filesystem::absolute(path_).lexically_normal().parent_path();
+    const bool defaultRoot = options_.assetRoots.empty() ||
+        (options_.assetRoots.size() == 1 &&
+         std::filesystem::absolute(options_.assetRoots[0]).lexically_normal() == sceneDir);
+    if (!defaultRoot)
+        for (const auto& r : options_.assetRoots)
+            key.add("asset-root", std::filesystem::absolute(r).lexically_normal().lexically_relative(sceneDir).generic_string());
     if (options_.allowOutsideRoot) key.add("allow-outside-root", 1);
     key.add("format", kSceneFormat);
 }

@@ -8,7 +8,7 @@ namespace heliograph::fuzz {
 
 scene::Scene importScratchStage(const std::filesystem::path& root) {
     usd::StageOptions options;
-    options.assetRoot = scratch().string();
+    options.assetRoots = {scratch().string()};
     auto stage = usd::Stage::open(root.string(), options);
     return usd::importStage(*stage);
 }

@@ -29,7 +29,7 @@ int usda(const std::uint8_t* data, std::size_t size) {
     try {
         const auto root = writeScratch("fuzz.usda", text);
         usd::StageOptions options;
-        options.assetRoot = scratch().string();
+        options.assetRoots = {scratch().string()};
         auto stage = usd::Stage::open(root.string(), options);
         scene::Scene s = usd::importStage(*stage);
         refineSmallMeshes(s);

@@ -9,7 +9,7 @@ heliograph_test(heliograph_bad_image_tests SOURCES bad_images_test.cpp
   LIBS heliograph_robustness_support LABELS unit)
 heliograph_test(heliograph_bad_usd_tests SOURCES bad_usd_test.cpp
   LIBS heliograph_robustness_support LABELS unit)
-heliograph_test(heliograph_asset_root_tests SOURCES asset_root_test.cpp
+heliograph_test(heliograph_asset_root_tests SOURCES asset_root_test.cpp asset_root_commands_test.cpp
   LIBS heliograph_robustness_support LABELS unit)
 heliograph_test(heliograph_bad_gltf_tests SOURCES bad_gltf_test.cpp
   LIBS heliograph_robustness_support LABELS unit)

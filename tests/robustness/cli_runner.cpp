@@ -58,7 +58,7 @@ bool drain(int fd, std::string& into) {
 }  // namespace
 
 RunResult runHeliograph(const std::vector<std::string>& args, std::chrono::seconds timeout,
-                        std::uint64_t memoryLimitBytes) {
+                        std::uint64_t memoryLimitBytes, const std::filesystem::path& cwd) {
     if (underAddressSanitizer()) memoryLimitBytes = 0;
     int outPipe[2], errPipe[2];
     if (::pipe2(outPipe, O_CLOEXEC) != 0 || ::pipe2(errPipe, O_CLOEXEC) != 0)
@@ -82,6 +82,7 @@ RunResult runHeliograph(const std::vector<std::string>& args, std::chrono::secon
         }
         int devnull = ::open("/dev/null", O_RDONLY);
         if (devnull >= 0) ::dup2(devnull, 0);
+        if (!cwd.empty() && ::chdir(cwd.c_str()) != 0) ::_exit(126);
         ::execv(binary.c_str(), argv.data());
         ::_exit(127);
     }

@@ -29,9 +29,10 @@ std::filesystem::path heliographBinary();
 // memoryLimitBytes: when not 0, the child's address space is capped (RLIMIT_AS), so an input
 //          that makes it allocate what a header claims fails loudly instead of swapping. Ignored
 //          under AddressSanitizer, whose shadow memory needs terabytes of address space.
+// cwd:     the directory it runs in (empty: the test's own).
 RunResult runHeliograph(const std::vector<std::string>& args,
                         std::chrono::seconds timeout = std::chrono::seconds(60),
-                        std::uint64_t memoryLimitBytes = 0);
+                        std::uint64_t memoryLimitBytes = 0, const std::filesystem::path& cwd = {});
 
 // A description of `r` for failure messages: status, signal, both streams (shortened).
 std::string describe(const RunResult& r);

@@ -69,7 +69,7 @@ usd::StageOptions optionsFor(const std::string& name, const test::MuseumResults&
         o.loadPayload = [](const usd::SdfPath& p) { return !std::regex_search(p.str(), std::regex("^/RootUnloaded")); };
     }
     if (!baseline.sessionLayer.empty()) o.sessionLayer = (testenv / baseline.sessionLayer).string();
-    o.assetRoot = testenv.string();
+    o.assetRoots = {testenv.string()};
     o.keepPrimsWithoutSpecs = true;
     return o;
 }

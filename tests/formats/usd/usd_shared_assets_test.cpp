@@ -64,7 +64,7 @@ TEST(usdSharedAssets, EveryTextLayerImports) {
     // The collections reference shared layers in parent folders (usd-wg's _common): the asset root
     // is the whole collection, not each layer's directory.
     StageOptions options;
-    options.assetRoot = root.string();
+    options.assetRoots = {root.string()};
     for (auto& entry : fs::recursive_directory_iterator(root)) {
         if (!entry.is_regular_file()) continue;
         // Text or crate is decided by the first bytes, not the extension; .usdc is always crate.
