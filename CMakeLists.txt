@@ -23,6 +23,10 @@ if(HELIOGRAPH_SANITIZE)
 endif()
 
 include(cmake/Dependencies.cmake)
+include(GNUInstallDirs)
+# Modules (libheliograph_*.so) install to LIBDIR/heliograph; the binary looks for them there
+# through this path relative to BINDIR (pipeline/core/module_loader.h).
+file(RELATIVE_PATH HELIOGRAPH_INSTALLED_MODULE_DIR "/${CMAKE_INSTALL_BINDIR}" "/${CMAKE_INSTALL_LIBDIR}/heliograph")
 include(cmake/Shaders.cmake)
 
 # Where the shared test assets live; tests that need them skip when the folder is absent.

@@ -24,10 +24,10 @@ const ColourModule& module() {
 
 // An OCIO failure on a user's config is bad input (the config names the file); on the
 // built-in one it is ours.
-void raise(const fs::path& config, const std::string& error) {
-    if (error.empty()) return;
-    if (config.empty()) throw std::runtime_error("OpenColorIO (built-in config): " + error);
-    throw InputError(config.string(), error);
+void raise(const fs::path& config, const ModuleError& error) {
+    if (!error.failed) return;
+    if (config.empty()) throw std::runtime_error("OpenColorIO (built-in config): " + error.message);
+    throw InputError(config.string(), error.message);
 }
 
 }  // namespace

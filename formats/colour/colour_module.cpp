@@ -46,17 +46,7 @@ void apply(const OCIO::ConstProcessorRcPtr& p, float* rgba, std::size_t pixels) 
     }
 }
 
-template <typename F>
-std::string guarded(F&& f) {
-    try {
-        f();
-        return {};
-    } catch (const std::exception& e) {
-        return e.what();
-    }
-}
-
-std::string describe(const std::string& path, ConfigInfo& out) {
+ModuleError describe(const std::string& path, ConfigInfo& out) {
     return guarded([&] {
         auto c = configFor(path);
         out = {};
@@ -74,7 +64,7 @@ std::string describe(const std::string& path, ConfigInfo& out) {
     });
 }
 
-std::string toRendering(const std::string& path, const std::string& space, float* rgba, std::size_t pixels) {
+ModuleError toRendering(const std::string& path, const std::string& space, float* rgba, std::size_t pixels) {
     return guarded([&] {
         auto c = configFor(path);
         auto src = c->getColorSpace(space.c_str());
@@ -90,12 +80,12 @@ OCIO::ConstProcessorRcPtr displayProcessor(const std::string& path, const std::s
                            OCIO::TRANSFORM_DIR_FORWARD);
 }
 
-std::string toDisplay(const std::string& path, const std::string& display, const std::string& view, float* rgba,
+ModuleError toDisplay(const std::string& path, const std::string& display, const std::string& view, float* rgba,
                       std::size_t pixels) {
     return guarded([&] { apply(displayProcessor(path, display, view), rgba, pixels); });
 }
 
-std::string displayCacheId(const std::string& path, const std::string& display, const std::string& view,
+ModuleError displayCacheId(const std::string& path, const std::string& display, const std::string& view,
                            std::string& out) {
     return guarded([&] { out = displayProcessor(path, display, view)->getCacheID(); });
 }

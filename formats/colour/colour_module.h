@@ -8,9 +8,11 @@
 #include <utility>
 #include <vector>
 
+#include "pipeline/core/module_call.h"
+
 namespace heliograph::colour {
 
-inline constexpr int kColourModuleAbi = 1;
+inline constexpr int kColourModuleAbi = 2;
 
 // What a config offers. config: a .ocio file, or "" for the built-in config.
 struct ConfigInfo {
@@ -23,14 +25,14 @@ struct ConfigInfo {
 
 struct ColourModule {
     int abi = kColourModuleAbi;
-    // Each returns "" on success, else the error. rgba: `pixels` RGBA floats, converted in
+    // Each returns what it threw (module_call.h). rgba: `pixels` RGBA floats, converted in
     // place (alpha untouched).
-    std::string (*describe)(const std::string& config, ConfigInfo& out);
-    std::string (*toRendering)(const std::string& config, const std::string& space, float* rgba, std::size_t pixels);
-    std::string (*toDisplay)(const std::string& config, const std::string& display, const std::string& view,
+    ModuleError (*describe)(const std::string& config, ConfigInfo& out);
+    ModuleError (*toRendering)(const std::string& config, const std::string& space, float* rgba, std::size_t pixels);
+    ModuleError (*toDisplay)(const std::string& config, const std::string& display, const std::string& view,
                              float* rgba, std::size_t pixels);
     // The processor's identity, for keys: the same id, the same conversion.
-    std::string (*displayCacheId)(const std::string& config, const std::string& display, const std::string& view,
+    ModuleError (*displayCacheId)(const std::string& config, const std::string& display, const std::string& view,
                                   std::string& out);
 };
 

@@ -2,61 +2,42 @@
 
 #include <cstddef>
 
-#include <OpenImageIO/filesystem.h>
-
-#include "formats/image/oiio_read.h"
+#include "formats/image/image_file.h"
 #include "formats/image/orientation.h"
 #include "pipeline/core/error.h"
 
 namespace heliograph::image {
+namespace {
+
+// Every channel of `file`, row 0 = top.
+FloatImage readWhole(ImageFile& file, const LoadLimits& limits) {
+    const ImageHeader& h = file.header();
+    if (h.width <= 0 || h.height <= 0 || h.channels <= 0) throw InputError(file.name(), "image has no pixels");
+    if (h.depth > 1) throw InputError(file.name(), "volume images are not supported");
+    checkPixelLimit(file.name(), std::uint64_t(h.width), std::uint64_t(h.height),
+                    sizeof(float) * std::uint64_t(h.channels), limits);
+    FloatImage image;
+    image.width = h.width;
+    image.height = h.height;
+    image.channels = h.channels;
+    image.pixels.resize(std::size_t(h.width) * std::size_t(h.height) * std::size_t(h.channels));
+    file.readAll(0, h.channels, image.pixels.data(), std::ptrdiff_t(sizeof(float)) * h.channels);
+    reorientToNormal(image, h.orientation);
+    return image;
+}
+
+}  // namespace
 
 FloatImage readImage(const std::filesystem::path& path, const LoadLimits& limits) {
-    auto in = detail::openImage(path);
-    const OIIO::ImageSpec& spec = in->spec();
-    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
-        throw InputError(path.string(), "image has no pixels");
-    if (spec.depth > 1) throw InputError(path.string(), "volume images are not supported");
-    checkPixelLimit(path.string(), static_cast<std::uint64_t>(spec.width),
-                    static_cast<std::uint64_t>(spec.height),
-                    sizeof(float) * static_cast<std::uint64_t>(spec.nchannels), limits);
-
-    FloatImage image;
-    image.width = spec.width;
-    image.height = spec.height;
-    image.channels = spec.nchannels;
-    image.pixels.resize(static_cast<std::size_t>(spec.width) * static_cast<std::size_t>(spec.height) *
-                        static_cast<std::size_t>(spec.nchannels));
-    detail::readPixels(*in, path, 0, spec.nchannels, image.pixels.data(),
-                       static_cast<OIIO::stride_t>(sizeof(float)) * spec.nchannels);
-    reorientToNormal(image, detail::orientationOf(spec));
-    return image;
+    ImageFile file = ImageFile::open(path);
+    return readWhole(file, limits);
 }
 
 FloatImage readImageBytes(const std::vector<std::uint8_t>& bytes, const std::string& name,
                           const std::string& extension, const LoadLimits& limits) {
-    OIIO::Filesystem::IOMemReader memory(const_cast<std::uint8_t*>(bytes.data()), bytes.size());
     const std::string ext = extension.empty() ? std::filesystem::path(name).extension().string() : extension;
-    OIIO::ImageSpec config;
-    config.attribute("oiio:UnassociatedAlpha", 1);
-    // With a config, OIIO 2.4 takes the proxy from this attribute only (the argument alone
-    // leaves it opening a file named "memory.png").
-    void* proxy = &memory;
-    config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
-    auto in = OIIO::ImageInput::open("memory" + ext, &config, &memory);
-    if (!in) throw InputError(name, "cannot decode image: " + OIIO::geterror());
-    const OIIO::ImageSpec& spec = in->spec();
-    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) throw InputError(name, "image has no pixels");
-    checkPixelLimit(name, std::uint64_t(spec.width), std::uint64_t(spec.height),
-                    sizeof(float) * std::uint64_t(spec.nchannels), limits);
-    FloatImage image;
-    image.width = spec.width;
-    image.height = spec.height;
-    image.channels = spec.nchannels;
-    image.pixels.resize(std::size_t(spec.width) * std::size_t(spec.height) * std::size_t(spec.nchannels));
-    detail::readPixels(*in, name, 0, spec.nchannels, image.pixels.data(),
-                       static_cast<OIIO::stride_t>(sizeof(float)) * spec.nchannels);
-    reorientToNormal(image, detail::orientationOf(spec));
-    return image;
+    ImageFile file = ImageFile::openBytes(bytes.data(), bytes.size(), name, ext);
+    return readWhole(file, limits);
 }
 
 }  // namespace heliograph::image

@@ -25,14 +25,14 @@ const VideoModule& module() {
 }  // namespace
 
 void encodeVideo(const fs::path& path, const VideoSettings& s, const FrameSource& source) {
-    std::string error = module().encode(path, s, source);
-    if (!error.empty()) throw std::runtime_error("encoding " + path.string() + ": " + error);
+    const ModuleError error = module().encode(path, s, source);
+    if (error.failed) throw std::runtime_error("encoding " + path.string() + ": " + error.message);
 }
 
 DecodedVideo decodeVideo(const fs::path& path) {
     DecodedVideo v;
-    std::string error = module().decode(path, v);
-    if (!error.empty()) throw std::runtime_error("decoding " + path.string() + ": " + error);
+    const ModuleError error = module().decode(path, v);
+    if (error.failed) throw std::runtime_error("decoding " + path.string() + ": " + error.message);
     return v;
 }
 

@@ -10,21 +10,11 @@
 namespace heliograph::video {
 namespace {
 
-template <typename F>
-std::string guarded(F&& f) {
-    try {
-        f();
-        return {};
-    } catch (const std::exception& e) {
-        return e.what();
-    }
-}
-
-std::string encode(const std::filesystem::path& path, const VideoSettings& s, const FrameSource& source) {
+ModuleError encode(const std::filesystem::path& path, const VideoSettings& s, const FrameSource& source) {
     return guarded([&] { encodeWithAv(path, s, source); });
 }
 
-std::string decode(const std::filesystem::path& path, DecodedVideo& out) {
+ModuleError decode(const std::filesystem::path& path, DecodedVideo& out) {
     return guarded([&] { out = decodeWithAv(path); });
 }
 

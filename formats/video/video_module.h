@@ -5,16 +5,17 @@
 #pragma once
 
 #include "formats/video/video.h"
+#include "pipeline/core/module_call.h"
 
 namespace heliograph::video {
 
-inline constexpr int kVideoModuleAbi = 1;
+inline constexpr int kVideoModuleAbi = 2;
 
 struct VideoModule {
     int abi = kVideoModuleAbi;
-    // Each returns an empty string on success, else the error.
-    std::string (*encode)(const std::filesystem::path& path, const VideoSettings& s, const FrameSource& source);
-    std::string (*decode)(const std::filesystem::path& path, DecodedVideo& out);
+    // Each returns what it threw (module_call.h).
+    ModuleError (*encode)(const std::filesystem::path& path, const VideoSettings& s, const FrameSource& source);
+    ModuleError (*decode)(const std::filesystem::path& path, DecodedVideo& out);
     std::string (*versions)();
 };
 

@@ -3,3 +3,8 @@ target_link_libraries(heliograph PRIVATE heliograph_report heliograph_turntable 
                       fmt::fmt nlohmann_json::nlohmann_json)
 # build/heliograph: the path README's commands use.
 set_target_properties(heliograph PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# `cmake --install build --prefix P`: P/bin/heliograph and the modules in P/lib/heliograph, where
+# the binary looks for them (pipeline/core/module_loader.h).
+install(TARGETS heliograph RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS heliograph_image_module heliograph_colour_module heliograph_video_module
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/heliograph)

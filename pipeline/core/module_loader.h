@@ -1,5 +1,5 @@
 // Optional parts of heliograph built as modules (shared objects loaded with dlopen on first use):
-// the video encoder (FFmpeg) and colour management (OpenColorIO). Linking those libraries into
+// image files (OpenImageIO), the video encoder (FFmpeg) and colour management (OpenColorIO). Linking those libraries into
 // the binary would load them, and everything they depend on, at every process start; as modules
 // they cost nothing until a run asks for a video or a managed colour space.
 #pragma once
@@ -9,8 +9,9 @@
 namespace heliograph {
 
 // The address of `symbol` in module `fileName` (e.g. "libheliograph_video.so"), looked for beside
-// the running executable, then in the build directory heliograph was built in. Loaded once per
-// process and never unloaded. std::runtime_error naming the module when it cannot be loaded.
+// the running executable, then in ../lib/heliograph from it (an installed layout), then in the
+// build directory heliograph was built in. Loaded once per process and never unloaded.
+// InputError naming the module when it cannot be found or loaded (see module_call.h for calls).
 void* moduleSymbol(const std::string& fileName, const std::string& symbol);
 
 }  // namespace heliograph

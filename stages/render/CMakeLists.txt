@@ -27,7 +27,7 @@ target_include_directories(heliograph_render PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_options(heliograph_render PRIVATE -Wno-missing-field-initializers)
 target_link_libraries(heliograph_render
   PUBLIC heliograph_environment heliograph_gpu heliograph_scene heliograph_core glm::glm
-  PRIVATE heliograph_subdivide heliograph_image heliograph_shaders OpenImageIO::OpenImageIO fmt::fmt)
+  PRIVATE heliograph_subdivide heliograph_image heliograph_shaders fmt::fmt)
 
 # RenderScene as an engine stage (kept apart so the renderer itself does not depend on the engine).
 add_library(heliograph_render_stage STATIC render_scene_stage.cpp)

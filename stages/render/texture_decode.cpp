@@ -1,7 +1,5 @@
 #include "stages/render/texture_decode.h"
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
 #include <glm/gtc/packing.hpp>
 
@@ -10,6 +8,7 @@
 #include <filesystem>
 #include <numeric>
 
+#include "formats/image/image_file.h"
 #include "pipeline/core/error.h"
 
 namespace heliograph::render {
@@ -32,34 +31,21 @@ std::string nameOf(const scene::TextureRef& ref) {
 }
 
 // The image, opened with its header read. Files are read with alpha as stored (OpenImageIO
-// would premultiply colour by it); embedded images as OpenImageIO reads them by default.
+// would premultiply colour by it); embedded images as OpenImageIO reads them by default, and
+// without their orientation applied.
 struct OpenedImage {
-    std::unique_ptr<OIIO::Filesystem::IOMemReader> memory;  // embedded bytes, read in place
-    std::unique_ptr<OIIO::ImageInput> in;
+    image::ImageFile in;
     int orientation = 1;
 };
 
 OpenedImage openTexture(const scene::TextureRef& ref) {
-    OpenedImage o;
-    if (!ref.bytes.empty()) {
-        o.memory = std::make_unique<OIIO::Filesystem::IOMemReader>(const_cast<std::uint8_t*>(ref.bytes.data()),
-                                                                   ref.bytes.size());
-        o.in = OIIO::ImageInput::open("embedded" + extensionFor(ref), nullptr, o.memory.get());
-        if (!o.in) throw InputError(nameOf(ref), "cannot decode embedded image: " + OIIO::geterror());
-        return o;
-    }
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(ref.path, ec)) throw InputError(ref.path, "cannot read image: no such file");
-    OIIO::ImageSpec config;
-    config.attribute("oiio:UnassociatedAlpha", 1);
-    o.in = OIIO::ImageInput::open(ref.path, &config);
-    if (!o.in) throw InputError(ref.path, "cannot read image: " + OIIO::geterror());
-    o.orientation = o.in->spec().get_int_attribute("Orientation", 1);
-    if (o.orientation < 1 || o.orientation > 4)
-        throw InputError(
-            ref.path,
-            fmt::format("image orientation {} (transposed or rotated 90 degrees) is not supported", o.orientation));
-    return o;
+    if (!ref.bytes.empty())
+        return {image::ImageFile::openBytes(ref.bytes.data(), ref.bytes.size(), nameOf(ref), extensionFor(ref),
+                                            false),
+                1};
+    image::ImageFile in = image::ImageFile::open(ref.path);
+    const int orientation = in.header().orientation;
+    return {std::move(in), orientation};
 }
 
 float srgbToLinear(float v) { return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f); }
@@ -67,18 +53,9 @@ float linearToSrgb(float v) { return v <= 0.0031308f ? v * 12.92f : 1.055f * std
 std::uint8_t quantize(float v) { return static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f)); }
 
 // Reads rows [y0, y1) of every channel kept as float, `ch` a pixel.
-void readRows(OIIO::ImageInput& in, const std::string& name, int y0, int y1, int ch, std::vector<float>& rows) {
-    const OIIO::ImageSpec& spec = in.spec();
-    rows.resize(std::size_t(y1 - y0) * spec.width * ch);
-    const int ys = spec.y + y0, ye = spec.y + y1;
-    const bool ok = spec.tile_width > 0
-                        ? in.read_tiles(0, 0, spec.x, spec.x + spec.width, ys, ye, spec.z, spec.z + 1, 0, ch,
-                                        OIIO::TypeDesc::FLOAT, rows.data())
-                        : in.read_scanlines(0, 0, ys, ye, spec.z, 0, ch, OIIO::TypeDesc::FLOAT, rows.data());
-    const std::string error = in.has_error() ? in.geterror() : std::string();
-    if (!ok || !error.empty())
-        throw InputError(
-            name, "cannot decode image pixels (truncated or corrupt): " + (error.empty() ? "unknown error" : error));
+void readRows(image::ImageFile& in, int y0, int y1, int ch, std::vector<float>& rows) {
+    rows.resize(std::size_t(y1 - y0) * in.header().width * ch);
+    in.read(y0, y1, 0, ch, rows.data(), std::ptrdiff_t(sizeof(float)) * ch);
 }
 
 std::uint16_t half(float v) { return static_cast<std::uint16_t>(glm::packHalf1x16(std::isfinite(v) ? v : 0.0f)); }
@@ -139,27 +116,27 @@ void reorient(std::vector<T>& texels, std::uint32_t width, std::uint32_t height,
 
 DecodedImage decodeTexture(const scene::TextureRef& ref, std::uint32_t maxSide) {
     OpenedImage image = openTexture(ref);
-    const OIIO::ImageSpec& spec = image.in->spec();
+    const image::ImageHeader& spec = image.in.header();
     const std::string name = nameOf(ref);
-    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) throw InputError(name, "image has no pixels");
+    if (spec.width <= 0 || spec.height <= 0 || spec.channels <= 0) throw InputError(name, "image has no pixels");
     if (std::uint64_t(spec.width) * std::uint64_t(spec.height) > kMaxTextureSourcePixels)
         throw InputError(name, fmt::format("image of {}x{} is larger than a texture can be ({} pixels)", spec.width,
                                            spec.height, kMaxTextureSourcePixels));
-    const int ch = std::min(spec.nchannels, 4);
+    const int ch = std::min(spec.channels, 4);
     const int factor = int((std::uint32_t(std::max(spec.width, spec.height)) + maxSide - 1) / std::max(1u, maxSide));
     DecodedImage d;
     d.sourceWidth = std::uint32_t(spec.width), d.sourceHeight = std::uint32_t(spec.height);
     d.width = std::uint32_t((spec.width + factor - 1) / factor);
     d.height = std::uint32_t((spec.height + factor - 1) / factor);
-    if (spec.format.is_floating_point()) d.rgba16f.resize(std::size_t(d.width) * d.height * 4);
+    if (spec.floatingPoint) d.rgba16f.resize(std::size_t(d.width) * d.height * 4);
     else d.rgba8.resize(std::size_t(d.width) * d.height * 4);
     // Bands of whole boxes, and of whole tiles for tiled files; a few MiB of floats at most.
-    const int tile = spec.tile_width > 0 ? std::max(1, spec.tile_height) : 1;
+    const int tile = spec.tileWidth > 0 ? std::max(1, spec.tileHeight) : 1;
     const int band = std::lcm(factor, tile) * std::max(1, 64 / std::lcm(factor, tile));
     std::vector<float> rows;
     for (int y0 = 0; y0 < spec.height; y0 += band) {
         const int y1 = std::min(spec.height, y0 + band);
-        readRows(*image.in, name, y0, y1, ch, rows);
+        readRows(image.in, y0, y1, ch, rows);
         for (int b = y0; b < y1; b += factor) {
             const int bandRows = std::min(factor, y1 - b);
             const float* box = rows.data() + std::size_t(b - y0) * spec.width * ch;

@@ -1,10 +1,10 @@
 #include "stages/report/plot.h"
 
-#include <OpenImageIO/imagebufalgo.h>
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+
+#include "formats/image/text_render.h"
 
 namespace heliograph::report {
 namespace {
@@ -18,11 +18,18 @@ struct Axes {
     int py(double e) const { return h - bottom - int((std::log10(e) - y0) / (y1 - y0) * (h - top - bottom)); }
 };
 
-void fillRect(OIIO::ImageBuf& b, int x0, int y0, int x1, int y1, const float* c) {
-    OIIO::ImageBufAlgo::fill(b, {c[0], c[1], c[2], 1.0f}, OIIO::ROI(x0, x1 + 1, y0, y1 + 1, 0, 1, 0, 4));
+using image::FloatImage;
+
+// The pixels of [x0, x1] x [y0, y1] inside the image set to c (opaque).
+void fillRect(FloatImage& b, int x0, int y0, int x1, int y1, const float* c) {
+    for (int y = std::max(y0, 0); y <= std::min(y1, b.height - 1); ++y)
+        for (int x = std::max(x0, 0); x <= std::min(x1, b.width - 1); ++x) {
+            float* p = &b.at(x, y, 0);
+            p[0] = c[0], p[1] = c[1], p[2] = c[2], p[3] = 1.0f;
+        }
 }
 
-void line(OIIO::ImageBuf& b, int x0, int y0, int x1, int y1, const float* c, bool dashed = false) {
+void line(FloatImage& b, int x0, int y0, int x1, int y1, const float* c, bool dashed = false) {
     int n = std::max({std::abs(x1 - x0), std::abs(y1 - y0), 1});
     for (int i = 0; i <= n; ++i) {
         if (dashed && (i / 6) % 2) continue;
@@ -31,17 +38,17 @@ void line(OIIO::ImageBuf& b, int x0, int y0, int x1, int y1, const float* c, boo
     }
 }
 
-void text(OIIO::ImageBuf& b, int x, int y, const std::string& s, int size, const float* c) {
+void text(FloatImage& b, int x, int y, const std::string& s, int size, const float* c) {
     static const bool haveFont = std::filesystem::exists(kFont);
-    if (haveFont) OIIO::ImageBufAlgo::render_text(b, x, y, s, size, kFont, {c[0], c[1], c[2], 1.0f});
+    const float colour[4] = {c[0], c[1], c[2], 1.0f};
+    if (haveFont) image::renderText(b, x, y, s, size, kFont, colour);
 }
 
 }  // namespace
 
 std::vector<std::uint8_t> plotErrorAgainstTime(const std::vector<Series>& series, const std::string& title, int width,
                                                int height) {
-    OIIO::ImageBuf b(OIIO::ImageSpec(width, height, 4, OIIO::TypeDesc::FLOAT));
-    OIIO::ImageBufAlgo::fill(b, {1.0f, 1.0f, 1.0f, 1.0f});
+    FloatImage b{width, height, 4, std::vector<float>(std::size_t(width) * height * 4, 1.0f)};
     double tmin = 1e300, tmax = 0, emin = 1e300, emax = 0;
     for (const auto& s : series)
         for (auto [t, e] : s.points) {
@@ -101,8 +108,10 @@ std::vector<std::uint8_t> plotErrorAgainstTime(const std::vector<Series>& series
         legendY += 20;
     }
     text(b, width - a.right + 12, legendY + 10, "[ ] = default", 13, black);
-    std::vector<std::uint8_t> out(std::size_t(width) * height * 4);
-    b.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::UINT8, out.data());
+    // As OpenImageIO converts float to 8 bits: clamped, rounded to nearest.
+    std::vector<std::uint8_t> out(b.pixels.size());
+    for (std::size_t i = 0; i < out.size(); ++i)
+        out[i] = std::uint8_t(std::lround(std::clamp(b.pixels[i], 0.0f, 1.0f) * 255.0f));
     return out;
 }
 

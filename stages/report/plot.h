@@ -1,6 +1,6 @@
 // Error-against-time plots for `heliograph report`: log-log scatter lines, one colour per
 // method (a variant of a method in its colour, hollow and dashed), the default point ringed,
-// drawn into an RGBA8 image with OpenImageIO (labels need the DejaVu font from
+// drawn into an RGBA8 image, labels by OpenImageIO (they need the DejaVu font from
 // fonts-dejavu-core; without it the plot is drawn unlabelled).
 #pragma once
 

@@ -20,3 +20,7 @@ heliograph_test(heliograph_commands_tests
   LIBS heliograph_robustness_support heliograph_engine nlohmann_json::nlohmann_json
   LABELS gpu)
 target_compile_definitions(heliograph_commands_tests PRIVATE HELIOGRAPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# --version, --help and plan load no OpenImageIO, FFmpeg or OpenColorIO (< 1 s).
+add_test(NAME cli.lazy_modules COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/lazy_modules_test.sh $<TARGET_FILE:heliograph>
+         ${CMAKE_SOURCE_DIR})
