@@ -1,7 +1,7 @@
 // OpenColorIO from the heliograph binary: loads the colour module (libheliograph_colour.so, the
 // only Heliograph code linked with OpenColorIO) on first use, so runs whose textures are all
 // sRGB or raw and whose frames use the built-in views never create a config or a processor
-// (pipeline/core/module_loader.h; Debian's OpenImageIO links the library itself today).
+// (pipeline/core/module_loader.h; OpenImageIO, which links OpenColorIO too, is a module as well).
 #pragma once
 
 #include <cstddef>

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "formats/image/float_image.h"
+#include "formats/image/image_file.h"
 #include "formats/image/load_limits.h"
 #include "formats/image/pixel_repair.h"
 
@@ -25,5 +26,14 @@ struct LatLongImage {
 // colour image (PNG, JPEG) holds sRGB-encoded values and is decoded to linear, as Storm's
 // HioImage reads a DomeLight's 8-bit texture; float and 16-bit files are taken as linear.
 LatLongImage loadLatLong(const std::filesystem::path& path, const LoadLimits& limits = {});
+
+// The same in two steps, so that a caller can refuse a file before starting other work and
+// decode its pixels beside that work: openLatLong makes every check the header allows (all of
+// loadLatLong's refusals but a truncated or corrupt pixel stream), readLatLong the rest.
+struct LatLongFile {
+    ImageFile in;
+};
+LatLongFile openLatLong(const std::filesystem::path& path, const LoadLimits& limits = {});
+LatLongImage readLatLong(LatLongFile&& file);
 
 }  // namespace heliograph::image

@@ -14,8 +14,8 @@
 //
 // This header has no FFmpeg in it. The encoder lives in a module loaded on first use
 // (video_module.h): linking libavcodec costs ~90 ms of CPU at process start (136 shared
-// libraries). Debian's OpenImageIO links libavcodec itself today, so the binary still loads it;
-// the module keeps Heliograph's own use of FFmpeg off the start-up path once that changes.
+// libraries). Debian's OpenImageIO links libavcodec itself; it is a module too (formats/image),
+// so neither is loaded by a process that makes no video and reads no image.
 #pragma once
 
 #include <cstdint>

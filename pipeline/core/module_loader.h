@@ -1,7 +1,8 @@
 // Optional parts of heliograph built as modules (shared objects loaded with dlopen on first use):
-// image files (OpenImageIO), the video encoder (FFmpeg) and colour management (OpenColorIO). Linking those libraries into
-// the binary would load them, and everything they depend on, at every process start; as modules
-// they cost nothing until a run asks for a video or a managed colour space.
+// image files (OpenImageIO), the video encoder (FFmpeg) and colour management (OpenColorIO).
+// Linking those libraries into the binary would load them, and everything they depend on, at
+// every process start; as modules they cost nothing until a command reads or writes an image,
+// makes a video or asks for a managed colour space.
 #pragma once
 
 #include <string>

@@ -14,6 +14,7 @@
 
 #include <chrono>
 #include <cstring>
+#include <future>
 
 namespace heliograph::environment {
 namespace fs = std::filesystem;
@@ -154,7 +155,14 @@ json LoadEnvironmentStage::sourceInfo() const {
 }
 
 Value LoadEnvironmentStage::run(const engine::Inputs&, engine::StageContext& ctx) const {
-    image::LatLongImage img = image::loadLatLong(path_);
+    // Decoding the pixels and starting the device with its bake pipelines (LLVM compiles on
+    // lavapipe) do not depend on each other: the decode runs on a second thread meanwhile, once
+    // the header has passed every check that needs no pixel (a bad file starts no device).
+    auto decoding = std::async(std::launch::async, [file = image::openLatLong(path_)]() mutable {
+        return image::readLatLong(std::move(file));
+    });
+    const std::shared_ptr<bake::Baker> baker = bakerOf(ctx);
+    image::LatLongImage img = decoding.get();
     const auto& rep = img.repairs;
     if (rep.total())
         ctx.warn(fmt::format("{}: replaced {} bad pixel values (NaN {}, +Inf {}, -Inf {}, negative {})", path_.string(),
@@ -163,7 +171,7 @@ Value LoadEnvironmentStage::run(const engine::Inputs&, engine::StageContext& ctx
         auto& px = img.image.pixels;
         for (std::size_t i = 0; i + 3 < px.size(); i += 4) px[i] *= tint_.x, px[i + 1] *= tint_.y, px[i + 2] *= tint_.z;
     }
-    auto r = bakerOf(ctx)->bakeLatLong(img.image.pixels.data(), std::uint32_t(img.image.width),
+    auto r = baker->bakeLatLong(img.image.pixels.data(), std::uint32_t(img.image.width),
                                        std::uint32_t(img.image.height), bakeSettings(), nullptr, path_.string());
     recordBake(ctx, r,
                {{"type", "latlong"},
