@@ -155,8 +155,8 @@ json LoadEnvironmentStage::sourceInfo() const {
 }
 
 Value LoadEnvironmentStage::run(const engine::Inputs&, engine::StageContext& ctx) const {
-    // Decoding the pixels and starting the device with its bake pipelines (LLVM compiles on
-    // lavapipe) do not depend on each other: the decode runs on a second thread meanwhile, once
+    // Decoding the pixels and starting the device with its bake pipelines (shader compiles on
+    // a GPU driver; llvmpipe compiles at the first dispatch instead) do not depend on each other: the decode runs on a second thread meanwhile, once
     // the header has passed every check that needs no pixel (a bad file starts no device).
     auto decoding = std::async(std::launch::async, [file = image::openLatLong(path_)]() mutable {
         return image::readLatLong(std::move(file));
