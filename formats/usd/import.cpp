@@ -103,6 +103,7 @@ private:
             scene_.materials.push_back(std::move(c.material));
             stPrimvar_[index] = c.stPrimvar;
             if (!c.colorPrimvar.empty()) colorPrimvar_[index] = {c.colorPrimvar, c.colorPrimvarFallback};
+            if (!c.opacityPrimvar.empty()) opacityPrimvar_[index] = {c.opacityPrimvar, c.opacityPrimvarFallback};
         }
         materials_[path.str()] = index;
         return index;
@@ -151,6 +152,7 @@ private:
                                      readScalar(stage_, prim, "height").value_or(1.0), axis);
         readCommonGprim(prim, mesh);
         readColorPrimvar(prim, mesh, direct >= 0 ? direct : inherited);
+        readOpacityPrimvar(prim, mesh, direct >= 0 ? direct : inherited);
         mesh.leftHanded = false;  // tessellation winds counter-clockwise already
         place(std::move(mesh), prim, world, direct, inherited);
     }
@@ -218,6 +220,26 @@ private:
             pv.interpolation = scene::Interpolation::Constant;
         }
         mesh.displayColor = std::move(pv);
+    }
+
+    // The same for opacity: the primvar becomes the mesh's displayOpacity (or the reader's
+    // fallback), and where no reader drives the colour, displayColor is white so that only the
+    // alpha of the vertex colour changes the material.
+    void readOpacityPrimvar(const Prim& prim, scene::Mesh& mesh, int material) {
+        auto it = opacityPrimvar_.find(material);
+        if (material < 0 || it == opacityPrimvar_.end()) return;
+        scene::Primvar<float> pv;
+        if (!readPrimvar(stage_, prim, "primvars:" + it->second.name, pv, scene::Interpolation::Constant)) {
+            pv = {};
+            pv.values = {it->second.fallback};
+            pv.interpolation = scene::Interpolation::Constant;
+        }
+        mesh.displayOpacity = std::move(pv);
+        if (!colorPrimvar_.count(material)) {
+            mesh.displayColor = {};
+            mesh.displayColor.values = {glm::vec3(1.0f)};
+            mesh.displayColor.interpolation = scene::Interpolation::Constant;
+        }
     }
 
     void readSt(const Prim& prim, scene::Mesh& mesh, int material) {
@@ -394,7 +416,12 @@ private:
         std::string name;
         glm::vec3 fallback;
     };
+    struct OpacityPrimvar {
+        std::string name;
+        float fallback;
+    };
     std::map<int, ColorPrimvar> colorPrimvar_;  // materials whose diffuseColor a primvar reader drives
+    std::map<int, OpacityPrimvar> opacityPrimvar_;  // materials whose opacity a primvar reader drives
 };
 }  // namespace
 

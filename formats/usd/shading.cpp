@@ -137,7 +137,20 @@ struct Converter {
         const glm::vec3 specular =
             constantColor(slots, "specularColor", signal(s, "inputs:specularColor", 3, true), glm::vec3(0.0f));
         float metallic = 0.0f, roughness = 0.5f;
-        const float opacity = constantOnly(slots, "opacity", signal(s, "inputs:opacity", 1, false), 1.0f);
+        // Opacity from a primvar reader (per face or vertex, as Storm reads it): the mesh's
+        // vertex colour alpha carries it, the factor stays 1.
+        const InputSignal opacitySignal = signal(s, "inputs:opacity", 1, false);
+        const bool opacityPrimvar = opacitySignal.kind == InputSignal::Kind::Primvar;
+        if (opacityPrimvar) {
+            out.opacityPrimvar = opacitySignal.primvar.empty() ? "displayOpacity" : opacitySignal.primvar;
+            out.opacityPrimvarFallback = opacitySignal.value.x;
+            m.vertexColor = true;
+            if (opacitySignal.scale.x != 1.0f || opacitySignal.bias.x != 0.0f)
+                slots.warnings.push_back(fmt::format("<{}>: opacity scales or offsets a primvar, which the renderer "
+                                                     "cannot; the primvar is used as it is",
+                                                     s.path.str()));
+        }
+        const float opacity = opacityPrimvar ? 1.0f : constantOnly(slots, "opacity", opacitySignal, 1.0f);
         const float threshold =
             constantOnly(slots, "opacityThreshold", signal(s, "inputs:opacityThreshold", 1, false), 0.0f);
         m.ior = constantOnly(slots, "ior", signal(s, "inputs:ior", 1, false), 1.5f);
@@ -163,7 +176,7 @@ struct Converter {
         foldCoat(m, constantOnly(slots, "clearcoat", signal(s, "inputs:clearcoat", 1, false), 0.0f), glm::vec3(1.0f),
                  constantOnly(slots, "clearcoatRoughness", signal(s, "inputs:clearcoatRoughness", 1, false), 0.01f),
                  m.ior);
-        const bool opacityVaries = signal(s, "inputs:opacity", 1, false).kind == InputSignal::Kind::Texture;
+        const bool opacityVaries = opacitySignal.kind == InputSignal::Kind::Texture || opacityPrimvar;
         if (threshold > 0.0f) {
             m.alphaMode = scene::AlphaMode::Mask;
             m.alphaCutoff = threshold;

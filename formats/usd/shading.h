@@ -17,6 +17,10 @@ struct ConvertedMaterial {
     // carries as its displayColor, and what a mesh without it shows (the reader's fallback).
     std::string colorPrimvar;
     glm::vec3 colorPrimvarFallback{0.0f};
+    // opacity driven by a primvar reader (material.vertexColor, blended): the primvar each bound
+    // mesh carries as its displayOpacity, and the reader's fallback for a mesh without it.
+    std::string opacityPrimvar;
+    float opacityPrimvarFallback = 1.0f;
 };
 
 // Converts the Material prim `material`. Unsupported networks fall back to the preview defaults;

@@ -65,23 +65,24 @@ EnvironmentSpec upright(EnvironmentSpec e, scene::UpAxis up) {
 }  // namespace
 
 EnvironmentSpec resolveEnvironment(const EnvironmentSpec& commandLine, const EnvironmentSpec& directoryDefault,
-                                   const import::SceneFacts& facts, const fs::path& scenePath) {
+                                   const import::SceneFacts& facts, const fs::path& /*scenePath*/) {
     if (commandLine.kind != EnvironmentSpec::Kind::None) return upright(commandLine, facts.upAxis);
     if (facts.dome) {
         const import::DomeFacts& dome = *facts.dome;
         EnvironmentSpec e;
         const float scale = dome.intensity * std::exp2(dome.exposure);
-        if (dome.file.empty()) {
-            // A dome of one colour is a constant ambient of that colour.
+        // A dome of one colour is a constant ambient of that colour; so is one whose texture is
+        // missing (the importer warns about the file, the scene renders: an asset's missing
+        // texture is a warning, as inspect says it, not a failed scene).
+        std::error_code ec;
+        if (dome.file.empty() || !fs::is_regular_file(dome.file, ec)) {
             e.color = dome.color * scale;
-            e.origin = "DomeLight <" + dome.name + "> without a texture";
+            e.origin = dome.file.empty() ? "DomeLight <" + dome.name + "> without a texture"
+                                         : "DomeLight <" + dome.name + ">, its texture " + dome.file + " missing";
             return e;
         }
         e.kind = EnvironmentSpec::Kind::File;
         e.file = fs::path(dome.file);
-        if (!fs::exists(e.file))
-            throw InputError(scenePath.string(),
-                             "DomeLight <" + dome.name + "> names " + e.file.string() + ", which does not exist");
         e.intensity = scale;
         e.color = dome.color;
         e.rotation = dome.rotation;

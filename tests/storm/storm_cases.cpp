@@ -22,6 +22,7 @@ const std::map<std::string, Measured> kMeasured = {
     {"basicSubdivTagsRefined", {8.53, 95}},
     {"domeGrid", {2.33, 10}},
     {"domeGridSpecWorkflow", {2.69, 14}},
+    {"domeInvis", {3.89, 0}},
     {"domeMetallic", {0.38, 0}},
     {"domeMetallicSpecWorkflow", {0.49, 0}},
     {"domeRough", {0.37, 0}},
@@ -52,7 +53,7 @@ const std::map<std::string, Measured> kMeasured = {
     {"previewNormalMap", {0.97, 5}},
     {"previewOpacityThreshold", {0.02, 0}},
     {"previewPrimvarFallback", {0.06, 1}},
-    {"previewPrimvarReaderOpacity", {5.52, 16}},
+    {"previewPrimvarReaderOpacity", {6.68, 54}},
     {"previewPrimvars", {1.21, 1}},
     {"previewSourceColorSpace", {0.11, 1}},
     {"previewSpecular", {0.31, 0}},
@@ -158,8 +159,13 @@ const std::vector<StormCase>& stormCases() {
         v.push_back(dome("domeRough", "sphereRough.usda", "rough", ""));
         v.push_back(dome("domeGrid", "sphereGrid.usda", "grid", ""));
         v.push_back(dome("domeGridSpecWorkflow", "sphereGrid_specwf.usda", "grid_specwf", ""));
-        // Left out: multiDomeLights.usda and invisDome.usda light with UVtemplate_1x1.tex, which
-        // is not in shared/ (and a .tex texture is not a format we read).
+        // invisDome.usda lights with UVtemplate_1x1.tex, which is not in shared/ (a .tex is
+        // RenderMan's, not a format we read): the scene renders with a warning, and its dome is
+        // invisible, so nothing lights the sphere (-frameAll, as OpenUSD's test).
+        v.push_back(dome("domeInvis", "invisDome.usda", "invis", ""));
+        // Left out: multiDomeLights.usda renders now (its first dome's .tex is missing: lit by
+        // that dome's colour, with a warning) but Storm lights it by the second dome and shows
+        // the missing texture as red, where we light by one dome: no agreement to hold.
 
         for (const char* stem : {"ConnectedScalar",   "Fallback",
                                  "FallbackPrimvar",   "FallbackTexture",
