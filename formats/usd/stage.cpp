@@ -45,6 +45,12 @@ std::shared_ptr<Layer> readLayer(const std::string& resolved, AssetResolver& res
     // same way; a package member too).
     if (isCrate(bytes->data)) return readCrate(std::move(*bytes), id);
     if (isMtlxIdentifier(id)) return readMtlxLayer(bytes->data, id);
+    // A glTF file named by a layer (a published turntable.usda of a glTF scene references it):
+    // OpenUSD reads it only through a glTF file-format plugin, and so far we have none.
+    const std::string ext = lower(fs::path(id).extension().string());
+    if (ext == ".gltf" || ext == ".glb")
+        throw InputError(id, "a glTF file, not a USD layer: USD opens it only through a glTF file-format plugin, "
+                             "which Heliograph does not have (`heliograph inspect` or `render` it as a scene)");
     return parseUsda(bytes->data, id);
 }
 
