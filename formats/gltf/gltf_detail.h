@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <span>
 #include <map>
 #include <string>
 #include <vector>
@@ -20,6 +21,7 @@ struct Context {
     std::map<int, std::vector<std::uint8_t>> embeddedImages;  // image index → encoded bytes
     std::vector<std::filesystem::path> assetRoots;  // external files must resolve inside one of them
     bool allowOutsideRoot = false;
+    const std::span<const std::uint8_t>* memory = nullptr;  // the file's bytes when not on disk
 };
 
 [[noreturn]] void fail(const Context& ctx, const std::string& what);

@@ -13,7 +13,6 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
-#include <set>
 #include <sstream>
 
 namespace heliograph::gltf {
@@ -60,14 +59,14 @@ bool captureImage(tinygltf::Image* image, const int index, std::string* err, std
     return true;
 }
 
-bool isBinary(const std::filesystem::path& path) {
-    std::string ext = path.extension().string();
+bool isBinary(const Context& ctx) {
+    std::string ext = ctx.file.extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
     if (ext == ".glb") return true;
     if (ext == ".gltf") return false;
-    std::ifstream in(path, std::ios::binary);
     char magic[4] = {};
-    in.read(magic, 4);
+    if (ctx.memory) std::memcpy(magic, ctx.memory->data(), std::min<std::size_t>(4, ctx.memory->size()));
+    else std::ifstream(ctx.file, std::ios::binary).read(magic, 4);
     return std::memcmp(magic, "glTF", 4) == 0;
 }
 
@@ -79,6 +78,10 @@ std::string firstLines(const std::string& s) {
 }
 
 std::vector<unsigned char> readFile(const Context& ctx) {
+    if (ctx.memory) {
+        if (ctx.memory->size() > 0xFFFFFFFFull) fail(ctx, "glb files are limited to 4 GiB");
+        return {ctx.memory->begin(), ctx.memory->end()};
+    }
     std::ifstream in(ctx.file, std::ios::binary | std::ios::ate);
     if (!in) fail(ctx, "cannot open the file");
     const std::streamoff size = in.tellg();
@@ -125,6 +128,10 @@ std::string rootsText(const std::vector<std::filesystem::path>& roots) {
 
 bool readInsideRoot(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
     auto* fs = static_cast<RootedFs*>(user);
+    if (fs->ctx->memory) {
+        if (err) *err = "'" + path + "' is not available: the file was given in memory";
+        return false;
+    }
     if (!fs->ctx->allowOutsideRoot) {
         std::filesystem::path p = std::filesystem::weakly_canonical(path);
         bool inside = false;
@@ -141,35 +148,9 @@ bool readInsideRoot(std::vector<unsigned char>* out, std::string* err, const std
     return tinygltf::ReadWholeFile(out, err, path, nullptr);
 }
 
-// glTF 2.0, "Specifying Extensions": a loader refuses an asset whose extensionsRequired names an
-// extension it does not support; one it merely uses and we do not is ignored, and said so.
-// NEAREST sampler filters are rendered with linear filtering, and said so.
-void checkExtensions(const Context& ctx, const tinygltf::Model& model) {
-    static const std::set<std::string> supported = {"KHR_lights_punctual", "KHR_texture_transform",
-                                                    "KHR_materials_emissive_strength", "KHR_materials_ior",
-                                                    "KHR_mesh_quantization"};
-    // Texture formats we read through their fallback image, when the asset gives one.
-    static const std::set<std::string> withFallback = {"KHR_texture_basisu", "EXT_texture_webp", "EXT_texture_avif",
-                                                       "MSFT_texture_dds"};
-    for (const auto& e : model.extensionsRequired)
-        if (!supported.count(e))
-            fail(ctx, "requires the extension " + e + ", which Heliograph does not support");
-    for (const auto& e : model.extensionsUsed)
-        if (!supported.count(e))
-            warn(ctx, "extension " + e + (withFallback.count(e) ? " is not supported: its fallback image is used"
-                                                                : " is not supported: ignored"));
-    for (std::size_t i = 0; i < model.samplers.size(); ++i) {
-        const auto& s = model.samplers[i];
-        constexpr int kNearest = 9728, kNearestMipmapNearest = 9984, kNearestMipmapLinear = 9986;
-        if (s.magFilter == kNearest || s.minFilter == kNearest || s.minFilter == kNearestMipmapNearest ||
-            s.minFilter == kNearestMipmapLinear)
-            warn(ctx, "sampler " + std::to_string(i) + " asks for NEAREST filtering: rendered with linear filtering");
-    }
-}
-
 void load(Context& ctx, tinygltf::Model& model) {
     std::error_code ec;
-    if (!std::filesystem::is_regular_file(ctx.file, ec)) fail(ctx, "no such file");
+    if (!ctx.memory && !std::filesystem::is_regular_file(ctx.file, ec)) fail(ctx, "no such file");
     tinygltf::TinyGLTF loader;
     RootedFs rooted{&ctx, {}};
     loader.SetFsCallbacks({&tinygltf::FileExists, &tinygltf::ExpandFilePath, &readInsideRoot, &tinygltf::WriteWholeFile,
@@ -179,12 +160,16 @@ void load(Context& ctx, tinygltf::Model& model) {
     std::string err, warnText;
     bool ok = false;
     try {
-        if (isBinary(ctx.file)) {
+        if (isBinary(ctx)) {
             const std::vector<unsigned char> bytes = readFile(ctx);
             checkGlbContainer(ctx, bytes);
             std::string base = ctx.file.parent_path().string();
             if (base.empty()) base = ".";
             ok = loader.LoadBinaryFromMemory(&model, &err, &warnText, bytes.data(), static_cast<unsigned int>(bytes.size()), base);
+        } else if (ctx.memory) {
+            std::string base = ctx.file.parent_path().string();
+            ok = loader.LoadASCIIFromString(&model, &err, &warnText, reinterpret_cast<const char*>(ctx.memory->data()),
+                                            static_cast<unsigned int>(ctx.memory->size()), base.empty() ? "." : base);
         } else {
             ok = loader.LoadASCIIFromFile(&model, &err, &warnText, ctx.file.string());
         }
@@ -200,7 +185,6 @@ void load(Context& ctx, tinygltf::Model& model) {
     std::istringstream lines(warnText);
     for (std::string line; std::getline(lines, line);)
         if (!line.empty()) warn(ctx, line);
-    checkExtensions(ctx, model);
 }
 
 // ---- Meshes ----------------------------------------------------------------------------------
@@ -320,7 +304,6 @@ int importPrimitive(Context& ctx, int meshIndex, int primIndex, int& defaultMate
             def.baseColorFactor = glm::vec4(1.0f);
             def.metallicFactor = 1.0f;
             def.roughnessFactor = 1.0f;
-            def.vertexColor = true;
             defaultMaterial = static_cast<int>(ctx.scene->materials.size());
             ctx.scene->materials.push_back(def);
         }
@@ -472,9 +455,8 @@ struct Walk {
     }
 };
 
-}  // namespace
-
-scene::Scene importGltf(const std::filesystem::path& path, const GltfOptions& options) {
+scene::Scene importFrom(const std::filesystem::path& path, const std::span<const std::uint8_t>* memory,
+                        const GltfOptions& options) {
     scene::Scene out;
     out.sourcePath = path.string();
     out.upAxis = scene::UpAxis::Y;
@@ -485,6 +467,7 @@ scene::Scene importGltf(const std::filesystem::path& path, const GltfOptions& op
     for (const auto& r : options.assetRoots) ctx.assetRoots.emplace_back(r);
     if (ctx.assetRoots.empty()) ctx.assetRoots.push_back(std::filesystem::absolute(path).parent_path());
     ctx.allowOutsideRoot = options.allowOutsideRoot;
+    ctx.memory = memory;
     tinygltf::Model model;
     ctx.model = &model;
     load(ctx, model);
@@ -512,6 +495,17 @@ scene::Scene importGltf(const std::filesystem::path& path, const GltfOptions& op
             if (!isChild[i]) walk.run(static_cast<int>(i));
     }
     return out;
+}
+
+}  // namespace
+
+scene::Scene importGltf(const std::filesystem::path& path, const GltfOptions& options) {
+    return importFrom(path, nullptr, options);
+}
+
+scene::Scene importGltfBytes(std::span<const std::uint8_t> bytes, const std::filesystem::path& path,
+                             const GltfOptions& options) {
+    return importFrom(path, &bytes, options);
 }
 
 }  // namespace heliograph::gltf

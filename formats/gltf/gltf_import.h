@@ -3,7 +3,9 @@
 
 #include "formats/scene.h"
 
+#include <cstdint>
 #include <filesystem>
+#include <span>
 
 namespace heliograph::gltf {
 
@@ -20,5 +22,11 @@ struct GltfOptions {
 };
 
 scene::Scene importGltf(const std::filesystem::path& path, const GltfOptions& options = {});
+
+// The same for a file already in memory (the fuzzer): `path` names it in messages and decides
+// .gltf/.glb as above (else the magic). Nothing is read from disk: a buffer that names an external
+// file is refused as missing; external images stay paths, as they do for a file.
+scene::Scene importGltfBytes(std::span<const std::uint8_t> bytes, const std::filesystem::path& path,
+                             const GltfOptions& options = {});
 
 }  // namespace heliograph::gltf

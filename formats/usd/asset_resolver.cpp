@@ -1,5 +1,7 @@
 #include "formats/usd/asset_resolver.h"
 
+#include "pipeline/core/error.h"
+
 #include <fmt/format.h>
 
 #include <filesystem>
@@ -70,10 +72,24 @@ bool AssetResolver::withinRoot(const std::string& resolved) const {
     return false;
 }
 
+const std::string* AssetResolver::memoryAsset(const std::string& path) const {
+    auto it = memory_->find(path);
+    return it == memory_->end() ? nullptr : &it->second;
+}
+
+bool AssetResolver::isFile(const std::string& path) const {
+    if (memory_) return memoryAsset(path) != nullptr;
+    std::error_code ec;
+    return fs::is_regular_file(path, ec);
+}
+
 std::shared_ptr<const UsdzPackage> AssetResolver::package(const std::string& path) {
     auto it = packages_.find(path);
     if (it != packages_.end()) return it->second;
-    auto pkg = UsdzPackage::open(path);
+    std::shared_ptr<const UsdzPackage> pkg;
+    if (!memory_) pkg = UsdzPackage::open(path);
+    else if (const std::string* bytes = memoryAsset(path)) pkg = UsdzPackage::fromBytes(*bytes, path);
+    else throw InputError(path, "cannot open USDZ package: file not found");
     packages_[path] = pkg;
     return pkg;
 }
@@ -81,37 +97,38 @@ std::shared_ptr<const UsdzPackage> AssetResolver::package(const std::string& pat
 bool AssetResolver::exists(const std::string& resolved) {
     std::string pkg, member;
     if (splitPackagePath(resolved, pkg, member)) {
-        std::error_code ec;
-        if (!fs::is_regular_file(pkg, ec)) return false;
+        if (!isFile(pkg)) return false;
         return package(pkg)->find(member) != nullptr;
     }
-    std::error_code ec;
-    return fs::is_regular_file(resolved, ec);
+    return isFile(resolved);
 }
 
 std::optional<SharedBytes> AssetResolver::bytes(const std::string& resolved) {
     std::string pkg, member;
-    std::error_code ec;
     if (splitPackagePath(resolved, pkg, member)) {
-        if (!fs::is_regular_file(pkg, ec)) return std::nullopt;
+        if (!isFile(pkg)) return std::nullopt;
         auto p = package(pkg);
         const ZipMember* m = p->find(member);
         if (!m) return std::nullopt;
         return p->shared(*m);
     }
-    if (!fs::is_regular_file(resolved, ec)) return std::nullopt;
+    if (!isFile(resolved)) return std::nullopt;
+    if (memory_) return SharedBytes{*memoryAsset(resolved), memory_};  // no copy: the map outlives the view
     return mapFile(resolved);
 }
 
 std::optional<std::string> AssetResolver::read(const std::string& resolved) {
     std::string pkg, member;
     if (splitPackagePath(resolved, pkg, member)) {
-        std::error_code ec;
-        if (!fs::is_regular_file(pkg, ec)) return std::nullopt;
+        if (!isFile(pkg)) return std::nullopt;
         auto p = package(pkg);
         const ZipMember* m = p->find(member);
         if (!m) return std::nullopt;
         return std::string(p->bytes(*m));
+    }
+    if (memory_) {
+        const std::string* bytes = memoryAsset(resolved);
+        return bytes ? std::optional<std::string>(*bytes) : std::nullopt;
     }
     std::ifstream in(resolved, std::ios::binary);
     if (!in) return std::nullopt;

@@ -14,6 +14,11 @@
 
 namespace heliograph::usd {
 
+// Assets held in memory, by absolute normalised path: the layers, packages and textures of a stage
+// that has no file on disk (the fuzzers; OpenUSD serves the same through an ArResolver's
+// in-memory assets). A stage given them reads nothing else: a path not in the map does not exist.
+using MemoryAssets = std::map<std::string, std::string>;
+
 // Splits "pkg.usdz[inner]" into package and member; false for plain paths.
 bool splitPackagePath(const std::string& id, std::string& package, std::string& member);
 
@@ -40,6 +45,9 @@ public:
     void setRoots(const std::vector<std::string>& directories, bool allowOutside);
     // The roots as a message names them ("/a" or "/a, /b").
     std::string root() const;
+    // Serves every asset from `assets` instead of the filesystem (null: the filesystem).
+    void setMemoryAssets(std::shared_ptr<const MemoryAssets> assets) { memory_ = std::move(assets); }
+    bool inMemory() const { return memory_ != nullptr; }
     // Whether `resolved` (a plain path or a package member) lies inside a root. The test is
     // lexical, on absolute normalised paths: ".." that climbs above the root is outside.
     bool withinRoot(const std::string& resolved) const;
@@ -48,6 +56,9 @@ private:
     std::vector<std::string> roots_;
     bool allowOutside_ = true;
     std::map<std::string, std::shared_ptr<const UsdzPackage>> packages_;
+    std::shared_ptr<const MemoryAssets> memory_;
+    const std::string* memoryAsset(const std::string& path) const;
+    bool isFile(const std::string& path) const;  // a regular file, or an asset in memory
 };
 
 }  // namespace heliograph::usd

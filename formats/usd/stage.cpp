@@ -177,8 +177,9 @@ std::unique_ptr<Stage> Stage::open(const std::string& rootPath, const StageOptio
                                   ? std::vector<std::string>{fs::absolute(path).parent_path().string()}
                                   : options.assetRoots,
                               options.allowOutsideRoot);
+    stage->resolver_.setMemoryAssets(options.memoryAssets);
     std::error_code ec;
-    if (!fs::exists(path, ec) || fs::is_directory(path, ec))
+    if (options.memoryAssets ? !stage->resolver_.exists(path) : !fs::exists(path, ec) || fs::is_directory(path, ec))
         throw InputError(path, "cannot open layer: file not found");
     stage->rootLayer_ = readLayer(path, stage->resolver_);
     c.layers[path] = stage->rootLayer_;

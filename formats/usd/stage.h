@@ -33,6 +33,8 @@ struct StageOptions {
     // named it.
     std::vector<std::string> assetRoots;
     bool allowOutsideRoot = false;  // --allow-outside-root: read them anyway
+    // When set, the stage's only assets (see MemoryAssets); the root layer is a path in it.
+    std::shared_ptr<const MemoryAssets> memoryAssets;
     // Which prims load their payloads (by prim path); null loads every payload.
     std::function<bool(const SdfPath&)> loadPayload;
     // Composition semantics. The defaults are Pcp's (permissions, prim relocates, propertyOrder)

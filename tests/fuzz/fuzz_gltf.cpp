@@ -1,6 +1,6 @@
-// glTF import (importGltf reads a path): a scratch .glb when the input starts with the glb
-// magic, else a scratch .gltf (whose external buffers and images resolve in the scratch
-// directory); the imported meshes then go through subdivision.
+// glTF import from memory (importGltfBytes): glb when the input starts with the glb magic, else
+// JSON; a buffer naming an external file is refused as missing, so nothing is read from disk.
+// The imported meshes then go through subdivision.
 #include "formats/gltf/gltf_import.h"
 #include "pipeline/core/error.h"
 #include "tests/fuzz/fuzz_support.h"
@@ -8,11 +8,10 @@
 namespace heliograph::fuzz {
 
 int gltf(const std::uint8_t* data, std::size_t size) {
-    const std::string_view bytes = asText(data, size);
-    const bool glb = bytes.substr(0, 4) == "glTF";
+    const bool glb = asText(data, size).substr(0, 4) == "glTF";
     try {
-        scene::Scene s = gltf::importGltf(writeScratch(glb ? "fuzz.glb" : "fuzz.gltf", bytes));
-        refineSmallMeshes(s);
+        refineSmallMeshes(gltf::importGltfBytes(std::span<const std::uint8_t>(data, size),
+                                                glb ? "/heliograph-fuzz/fuzz.glb" : "/heliograph-fuzz/fuzz.gltf"));
     } catch (const InputError&) {
     }
     return 0;

@@ -2,7 +2,7 @@
 // when it reads, composed under a fixed usda layer that references its /MaterialX/Materials and
 // binds a sphere to each material (at most 16), and imported: the shading models and the node
 // graph folding run on whatever the document connects, cycles and type mismatches included.
-// The asset root is the scratch directory, so a document cannot make the fuzzer read the rest
+// Both layers are in memory (fuzz_stage.h), so a document cannot make the fuzzer read the rest
 // of the machine through a filename.
 #include <fmt/format.h>
 
@@ -35,8 +35,8 @@ int mtlx(const std::uint8_t* data, std::size_t size) {
         }
     }
     try {
-        writeScratch("fuzz.mtlx", text);
-        importScratchStage(writeScratch("root.usda", root));
+        const std::string rootPath = memoryPath("root.usda");
+        importMemoryStage(rootPath, {{rootPath, root}, {memoryPath("fuzz.mtlx"), std::string(text)}});
     } catch (const InputError&) {
     }
     return 0;

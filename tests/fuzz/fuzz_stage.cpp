@@ -1,15 +1,17 @@
 #include "tests/fuzz/fuzz_stage.h"
 
+#include <memory>
+
 #include "formats/usd/import.h"
 #include "formats/usd/stage.h"
-#include "tests/fuzz/fuzz_support.h"
 
 namespace heliograph::fuzz {
 
-scene::Scene importScratchStage(const std::filesystem::path& root) {
+scene::Scene importMemoryStage(const std::string& rootLayer, usd::MemoryAssets assets) {
     usd::StageOptions options;
-    options.assetRoots = {scratch().string()};
-    auto stage = usd::Stage::open(root.string(), options);
+    options.assetRoots = {std::string(kMemoryRoot)};
+    options.memoryAssets = std::make_shared<const usd::MemoryAssets>(std::move(assets));
+    auto stage = usd::Stage::open(rootLayer, options);
     return usd::importStage(*stage);
 }
 

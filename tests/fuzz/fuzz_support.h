@@ -1,5 +1,6 @@
 // What the fuzz targets share: a private scratch directory (on tmpfs when there is one) for the
-// readers that take a path, and the rule every target enforces: bad input may throw InputError,
+// one reader that still takes only a path (the lat-long loader; the others are given bytes in
+// memory, see fuzz_stage.h), and the rule every target enforces: bad input may throw InputError,
 // and nothing else. Any other exception escapes the target, and libFuzzer reports it as a crash
 // (in the CLI it would be "internal error", exit 1: the wrong status for bad input).
 #pragma once
@@ -31,11 +32,13 @@ inline std::string_view asText(const std::uint8_t* data, std::size_t size) {
 
 // The targets. Each returns 0; see fuzz_*.cpp.
 int usda(const std::uint8_t* data, std::size_t size);
+int compose(const std::uint8_t* data, std::size_t size);
 int usdz(const std::uint8_t* data, std::size_t size);
 int usdc(const std::uint8_t* data, std::size_t size);
 int gltf(const std::uint8_t* data, std::size_t size);
 int latlong(const std::uint8_t* data, std::size_t size);
 int ktx2(const std::uint8_t* data, std::size_t size);
+int ktx2RoundTrip(const std::uint8_t* data, std::size_t size);
 int mtlx(const std::uint8_t* data, std::size_t size);
 
 }  // namespace heliograph::fuzz

@@ -1,6 +1,6 @@
 // Binary USD (crate) layers: the file from memory through readCrate, then every value decoded (the
 // numeric arrays are lazy, so this is what reaches their decoders), then the layer as the root of
-// a stage (on a scratch copy) through composition and import. Seeded with the shared crate files.
+// an in-memory stage through composition and import. Seeded with the shared crate files.
 #include "formats/usd/crate.h"
 #include "pipeline/core/error.h"
 #include "tests/formats/usd/layer_compare.h"
@@ -20,8 +20,8 @@ int usdc(const std::uint8_t* data, std::size_t size) {
         return 0;
     }
     try {
-        scene::Scene s = importScratchStage(writeScratch("fuzz.usdc", bytes));
-        refineSmallMeshes(s);
+        const std::string path = memoryPath("fuzz.usdc");
+        refineSmallMeshes(importMemoryStage(path, {{path, std::string(bytes)}}));
     } catch (const InputError&) {
     }
     return 0;

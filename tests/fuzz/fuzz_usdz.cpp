@@ -1,5 +1,5 @@
 // USDZ packages: the zip index from memory (UsdzPackage::fromBytes, every member's bytes), then
-// the package as a stage (Stage::open on a scratch copy) through import.
+// the package as an in-memory stage through import.
 #include "formats/usd/usdz.h"
 #include "pipeline/core/error.h"
 #include "tests/fuzz/fuzz_stage.h"
@@ -22,8 +22,8 @@ int usdz(const std::uint8_t* data, std::size_t size) {
         return 0;
     }
     try {
-        scene::Scene s = importScratchStage(writeScratch("fuzz.usdz", bytes));
-        refineSmallMeshes(s);
+        const std::string path = memoryPath("fuzz.usdz");
+        refineSmallMeshes(importMemoryStage(path, {{path, std::string(bytes)}}));
     } catch (const InputError&) {
     }
     return 0;

@@ -19,9 +19,9 @@ heliograph_test(heliograph_bad_crate_tests SOURCES bad_crate_test.cpp crate_surg
 # The fuzz targets as plain functions, replayed over tests/fuzz/regressions/<target>/.
 set(_fuzz ${CMAKE_SOURCE_DIR}/tests/fuzz)
 heliograph_test(heliograph_fuzz_regression_tests
-  SOURCES fuzz_regression_test.cpp ${_fuzz}/fuzz_support.cpp ${_fuzz}/fuzz_stage.cpp ${_fuzz}/fuzz_usda.cpp ${_fuzz}/fuzz_usdz.cpp
+  SOURCES fuzz_regression_test.cpp ${_fuzz}/fuzz_support.cpp ${_fuzz}/fuzz_stage.cpp ${_fuzz}/fuzz_usda.cpp ${_fuzz}/fuzz_compose.cpp ${_fuzz}/fuzz_usdz.cpp
           ${_fuzz}/fuzz_usdc.cpp ${CMAKE_SOURCE_DIR}/tests/formats/usd/layer_compare.cpp
-          ${_fuzz}/fuzz_gltf.cpp ${_fuzz}/fuzz_latlong.cpp ${_fuzz}/fuzz_ktx2.cpp ${_fuzz}/fuzz_mtlx.cpp
+          ${_fuzz}/fuzz_gltf.cpp ${_fuzz}/fuzz_latlong.cpp ${_fuzz}/fuzz_ktx2.cpp ${_fuzz}/fuzz_ktx2_roundtrip.cpp ${_fuzz}/fuzz_mtlx.cpp
           bad_files.cpp
   LIBS heliograph_usd heliograph_gltf heliograph_image heliograph_ktx2 heliograph_subdivide heliograph_core
        OpenImageIO::OpenImageIO

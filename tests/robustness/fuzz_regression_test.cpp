@@ -47,15 +47,20 @@ TEST_P(FuzzRegression, EveryRegressionInputIsRefusedOrAccepted) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Robustness, FuzzRegression,
-                         ::testing::Values(Target{"usda", &fuzz::usda}, Target{"usdz", &fuzz::usdz}, Target{"usdc", &fuzz::usdc},
+                         ::testing::Values(Target{"usda", &fuzz::usda}, Target{"compose", &fuzz::compose}, Target{"usdz", &fuzz::usdz}, Target{"usdc", &fuzz::usdc},
                                            Target{"gltf", &fuzz::gltf}, Target{"latlong", &fuzz::latlong},
-                                           Target{"ktx2", &fuzz::ktx2}, Target{"mtlx", &fuzz::mtlx}),
+                                           Target{"ktx2", &fuzz::ktx2}, Target{"ktx2_roundtrip", &fuzz::ktx2RoundTrip},
+                                           Target{"mtlx", &fuzz::mtlx}),
                          [](const auto& info) { return info.param.name; });
 
 // The harnesses' own seeds (what run_fuzzers.sh starts from) go through cleanly too.
 TEST(FuzzRegressionSeeds, HonestInputsPass) {
     replay({"usda", &fuzz::usda}, "mesh", usdaMesh("[(0,0,0), (1,0,0), (0,1,0)]", "[3]", "[0, 1, 2]"));
     replay({"usda", &fuzz::usda}, "reference", usda("def \"R\" (references = @other.usda@) {\n}\n"));
+    replay({"compose", &fuzz::compose}, "layers",
+           usda("def \"R\" (references = @a.usda@</A>) {\n}\n") + "\n@@@\n" +
+               usda("def Xform \"A\" (payload = @b.usda@) {\n}\n") + "\n@@@\n" + usdaMesh("[(0,0,0), (1,0,0), (0,1,0)]", "[3]", "[0, 1, 2]"));
+    replay({"ktx2_roundtrip", &fuzz::ktx2RoundTrip}, "cube", std::string("\x05\x01\x07\x02\x01", 5));
     replay({"usdz", &fuzz::usdz}, "package", usdzArchive({{"root.usda", usda("def Sphere \"S\" {\n}\n")}}));
     replay({"gltf", &fuzz::gltf}, "triangle", triangleGlb({0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 1, 2}).bytes());
     replay({"latlong", &fuzz::latlong}, "hdr", hdrImage(16, 8));
