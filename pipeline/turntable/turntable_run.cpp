@@ -271,6 +271,25 @@ std::vector<engine::FileLock> lockOut(const TurntableOptions& o, const std::vect
     return locks;
 }
 
+// What a writer of OUT killed before its rename left there: the staging directory of a scene
+// (<scene>.tmp-<pid>-<n>) or the temporary of report.json and index.html. The locks just taken
+// prove its writer is gone (a run of every scene holds OUT alone; an --only run holds its scenes),
+// so they are removed whatever host wrote them; without this a kill -9 during publish left a
+// staging folder in OUT for good.
+void removeDeadWritersTemps(const TurntableOptions& o, const std::vector<DiscoveredScene>& scenes) {
+    std::set<std::string> held;
+    for (const auto& s : scenes) held.insert(s.stem + ".tmp-");
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(o.out, ec)) {
+        const std::string name = e.path().filename().string();
+        const std::size_t at = name.find(".tmp-");
+        if (at == std::string::npos) continue;
+        if (!o.only.empty() && !held.count(name.substr(0, at + 5))) continue;
+        std::error_code ignored;
+        fs::remove_all(e.path(), ignored);
+    }
+}
+
 }  // namespace
 
 TurntableResult runTurntables(const TurntableOptions& o) {
@@ -285,6 +304,7 @@ TurntableResult runTurntables(const TurntableOptions& o) {
     std::vector<engine::FileLock> outLocks;
     if (!o.plan) {
         outLocks = lockOut(o, selected);
+        removeDeadWritersTemps(o, selected);
         cache.cleanStaleTemps();
     }
 

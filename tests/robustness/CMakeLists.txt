@@ -28,3 +28,11 @@ heliograph_test(heliograph_fuzz_regression_tests
   LABELS unit)
 target_compile_definitions(heliograph_fuzz_regression_tests PRIVATE
   HELIOGRAPH_FUZZ_REGRESSIONS_DIR="${_fuzz}/regressions")
+
+# kill -9 of `run` at 4 seeded random moments, each followed by verify, a run and a byte
+# comparison with a clean run (faults/kill_at_random_test.sh; its long mode kills 50 times). The
+# disk-full, read-only cache and shared-OUT faults are faults/faults_test.sh, run by hand: CI has
+# no time left for them (README, "Robustness").
+add_test(NAME robustness.kill_at_random
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/faults/kill_at_random_test.sh $<TARGET_FILE:heliograph> ${CMAKE_SOURCE_DIR} 4 21)
+set_tests_properties(robustness.kill_at_random PROPERTIES LABELS "gpu;slow" TIMEOUT 900 ENVIRONMENT "XDG_RUNTIME_DIR=/tmp")
