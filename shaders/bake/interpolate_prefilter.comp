@@ -4,8 +4,7 @@
 // the finer grid would repeat the work for no accuracy. The coarse cube holds log radiance: the
 // GGX tail around a bright source is close to a power law, which log interpolation follows far
 // better (studio HDR, r = 0.2: mean error 0.53 -> 0.47 %; potsdamer max 1.88 -> 1.57 %).
-// Where the lobe reaches the horizon with weight, the bright texels are summed here at full size
-// instead (BakeSettings.h, ggxHorizonSlope, says why).
+// The bright texels are summed here, at full size (bake_settings.h says why).
 #version 460
 #extension GL_GOOGLE_include_directive : require
 #include "bake_interface.h"

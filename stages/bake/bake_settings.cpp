@@ -46,11 +46,6 @@ double ggxLobeHalfWidth(double alpha) {
     return 2.0 * std::acos(std::sqrt(std::clamp(c2, 0.0, 1.0)));
 }
 
-double ggxHorizonSlope(double alpha) {
-    const double a2 = alpha * alpha;
-    return 4.0 * a2 * a2 / ((1.0 + a2) * (1.0 + a2));
-}
-
 std::uint32_t sampledEvaluationSize(double roughness, std::uint32_t mipSize, float lobeTexels) {
     const double alpha = roughness * roughness, width = ggxLobeHalfWidth(alpha);
     if (lobeTexels <= 0.0f || width <= 0.0) return mipSize;

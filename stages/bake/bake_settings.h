@@ -92,14 +92,12 @@ std::uint32_t exactSourceSize(double roughness, std::uint32_t maxSize, std::uint
 // across the lobe's half width at half maximum in l; mipSize itself when lobeTexels is 0.
 std::uint32_t sampledEvaluationSize(double roughness, std::uint32_t mipSize, float lobeTexels);
 
-// The kernel D(h) max(0, n.l) of a prefiltered mip (v = n) has a kink at each texel's horizon:
-// its slope there in n.l, relative to its peak, is D(45 degrees) / D(0) = 4 a^4 / (1 + a^2)^2.
-// Interpolating across that kink misplaces a bright source's term in the dark texels that see it
-// at their horizon: at r = 0.4 (slope 2.5e-3) the studio HDR's max error rose from 2.2 % to 8 %
-// (256 texels measured); at r = 0.2 (1e-5) nothing changed. Above the limit the bright texels
-// are summed at full size (the low-contrast residual still interpolates well): 2.2 % again.
-double ggxHorizonSlope(double alpha);
-inline constexpr double kMaxInterpolatedHorizonSlope = 1e-3;
+// The bright texels of a sampled mip are always summed at the mip's own size, never interpolated
+// from the coarse cube: across a texel's horizon (the kink of max(0, n.l)) interpolation moved a
+// bright source's term into texels that see it at their horizon (studio HDR at r = 0.4: 2.2 % ->
+// 8 % max), and at r = 0.25 it flattened the sharp lobe of a small bright source (StinsonBeach
+// 4.1 %, rooitou 3.3 %; summed at full size 1.6 % and 1.2 %). The low-contrast residual still
+// interpolates well.
 
 // GGX lobe half width at half maximum in l (radians) for v = n: twice the half-vector angle
 // where D falls to half its peak, cos^2 = (1 - sqrt2 a^2) / (1 - a^2); pi for wider lobes.

@@ -46,8 +46,8 @@ PassTiming Baker::runSampledPrefilter(const std::string& name, const gpu::Textur
     // Evaluated at the mip's size, or on a coarser cube and interpolated (lobeTexels).
     std::shared_ptr<const gpu::Texture> coarse;
     if (evalSize < mipSize) coarse = pool_->allocCubemap(evalSize, kWorkFormat, 1, kCubeUsage);
-    // The bright texels go on the coarse cube too unless the lobe's horizon kink matters.
-    const bool lightsCoarse = !coarse || ggxHorizonSlope(roughness * roughness) <= kMaxInterpolatedHorizonSlope;
+    // The bright texels are summed at the mip's own size (bake_settings.h says why).
+    const bool lightsCoarse = !coarse;
     VkDescriptorSet set = p_->convolve.makeSet(
         {DescriptorWrite::sampled(residual.env->view(), p_->cubeSampler, kGeneral),
          DescriptorWrite::storageImage(coarse ? coarse->storageView(0) : prefiltered.storageView(m)),

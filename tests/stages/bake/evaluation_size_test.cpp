@@ -31,19 +31,6 @@ TEST(GgxLobeHalfWidth, DFallsToHalfItsPeakAtHalfTheWidth) {
     EXPECT_DOUBLE_EQ(ggxLobeHalfWidth(1.0), std::numbers::pi);
 }
 
-TEST(GgxHorizonSlope, IsTheKernelsSlopeAtTheHorizonRelativeToItsPeak) {
-    for (double alpha : {0.01, 0.04, 0.126, 0.16, 0.36, 1.0}) {
-        // K(c) = D(h(c)) c with (n.h)^2 = (1 + c) / 2: at c = 0+ the slope is D(45 degrees), the
-        // peak K(1) = D(0). Checked by a one-sided difference of K itself.
-        auto kernel = [&](double c) { return ggxRelative(alpha, std::acos(std::sqrt(0.5 * (1.0 + c)))) * c; };
-        const double h = 1e-7;
-        EXPECT_NEAR(ggxHorizonSlope(alpha), kernel(h) / h, 1e-6 * std::max(1e-3, ggxHorizonSlope(alpha))) << alpha;
-    }
-    // The interpolation limit sits between the 512^2 cube's mips 1 (r = 0.2) and 2 (r = 0.4).
-    EXPECT_LT(ggxHorizonSlope(0.2 * 0.2), kMaxInterpolatedHorizonSlope);
-    EXPECT_GT(ggxHorizonSlope(0.4 * 0.4), kMaxInterpolatedHorizonSlope);
-}
-
 TEST(SampledEvaluationSize, PutsTheRequestedTexelsAcrossTheLobeAndNeverExceedsTheMip) {
     for (std::uint32_t mipSize : {16u, 32u, 64u, 128u, 256u, 512u, 1024u}) {
         std::uint32_t previous = mipSize;

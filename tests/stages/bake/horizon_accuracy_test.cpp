@@ -5,10 +5,11 @@
 // lobe's core or a bright pixel is), at >= 2000 texels per environment that include the horizon
 // rings of the brightest sources. Bounds: max relative error < 2 % for the irradiance and every
 // mip of roughness >= 0.4, and there the bake's own error estimate (environment.json) within 2x of
-// the measured max. Still open (issue 22 item 3), asserted at issue 6's 5 % instead: the first
-// sampled mip (r 0.2-0.25: studio 2.9 %, rooitou 3.3 %, StinsonBeach 4.1 %, sampling noise of
-// the residual rather than the horizon; the fixed texels of the estimate miss it), and a 1e6 sun
-// 3 degrees above the ground (irradiance 3.2 %, r 0.8 2.2 %).
+// the measured max. Still open (issue 22 item 3): the first sampled mip (r 0.2-0.25), asserted
+// at 3 % (studio 2.28 %, the residual's filtered sampling of its large soft boxes: 4x the samples
+// leave it at ~1.7 %; every other input <= 1.58 % since the bright texels are summed at full size
+// there, rooitou 3.3 % and StinsonBeach 4.1 % before), and a 1e6 sun 3 degrees above the ground
+// (irradiance 3.2 %, r 0.8 2.2 %) at 5 %.
 #include "formats/image/latlong_loader.h"
 #include "stages/bake/cube_math.h"
 #include "stages/bake/error_estimate.h"
@@ -107,7 +108,7 @@ protected:
                                                  std::to_string(roughness).substr(0, 4)).c_str(),
                         100 * mean, 100 * max, texels.size());
             const bool open = m > 0 && roughness < 0.3;
-            EXPECT_LT(max, open ? 0.05 : openBound)
+            EXPECT_LT(max, open ? 0.03 : openBound)
                 << name << (m == 0 ? " irradiance" : " prefiltered mip " + std::to_string(mip));
             if (!open) worst = std::max(worst, max);
         }
