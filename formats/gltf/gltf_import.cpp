@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 namespace heliograph::gltf {
@@ -148,6 +149,32 @@ bool readInsideRoot(std::vector<unsigned char>* out, std::string* err, const std
     return tinygltf::ReadWholeFile(out, err, path, nullptr);
 }
 
+// glTF 2.0, "Specifying Extensions": a loader refuses an asset whose extensionsRequired names an
+// extension it does not support; one it merely uses and we do not is ignored, and said so.
+// NEAREST sampler filters are rendered with linear filtering, and said so.
+void checkExtensions(const Context& ctx, const tinygltf::Model& model) {
+    static const std::set<std::string> supported = {"KHR_lights_punctual", "KHR_texture_transform",
+                                                    "KHR_materials_emissive_strength", "KHR_materials_ior",
+                                                    "KHR_mesh_quantization"};
+    // Texture formats we read through their fallback image, when the asset gives one.
+    static const std::set<std::string> withFallback = {"KHR_texture_basisu", "EXT_texture_webp", "EXT_texture_avif",
+                                                       "MSFT_texture_dds"};
+    for (const auto& e : model.extensionsRequired)
+        if (!supported.count(e))
+            fail(ctx, "requires the extension " + e + ", which Heliograph does not support");
+    for (const auto& e : model.extensionsUsed)
+        if (!supported.count(e))
+            warn(ctx, "extension " + e + (withFallback.count(e) ? " is not supported: its fallback image is used"
+                                                                : " is not supported: ignored"));
+    for (std::size_t i = 0; i < model.samplers.size(); ++i) {
+        const auto& s = model.samplers[i];
+        constexpr int kNearest = 9728, kNearestMipmapNearest = 9984, kNearestMipmapLinear = 9986;
+        if (s.magFilter == kNearest || s.minFilter == kNearest || s.minFilter == kNearestMipmapNearest ||
+            s.minFilter == kNearestMipmapLinear)
+            warn(ctx, "sampler " + std::to_string(i) + " asks for NEAREST filtering: rendered with linear filtering");
+    }
+}
+
 void load(Context& ctx, tinygltf::Model& model) {
     std::error_code ec;
     if (!ctx.memory && !std::filesystem::is_regular_file(ctx.file, ec)) fail(ctx, "no such file");
@@ -185,6 +212,7 @@ void load(Context& ctx, tinygltf::Model& model) {
     std::istringstream lines(warnText);
     for (std::string line; std::getline(lines, line);)
         if (!line.empty()) warn(ctx, line);
+    checkExtensions(ctx, model);
 }
 
 // ---- Meshes ----------------------------------------------------------------------------------
@@ -304,6 +332,7 @@ int importPrimitive(Context& ctx, int meshIndex, int primIndex, int& defaultMate
             def.baseColorFactor = glm::vec4(1.0f);
             def.metallicFactor = 1.0f;
             def.roughnessFactor = 1.0f;
+            def.vertexColor = true;
             defaultMaterial = static_cast<int>(ctx.scene->materials.size());
             ctx.scene->materials.push_back(def);
         }
