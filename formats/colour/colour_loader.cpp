@@ -11,14 +11,9 @@ namespace fs = std::filesystem;
 namespace {
 
 const ColourModule& module() {
-    using Entry = const ColourModule* (*)();
-    static const ColourModule* m = [] {
-        auto entry = reinterpret_cast<Entry>(moduleSymbol("libheliograph_colour.so", "heliograph_colour_module"));
-        const ColourModule* table = entry();
-        if (!table || table->abi != kColourModuleAbi)
-            throw std::runtime_error("libheliograph_colour.so is from another build of heliograph");
-        return table;
-    }();
+    static const ColourModule* m =
+        moduleTable<ColourModule>("libheliograph_colour.so", "heliograph_colour_module", kColourModuleAbi);
+    if (!m) throw std::runtime_error("libheliograph_colour.so is from another build of heliograph");
     return *m;
 }
 

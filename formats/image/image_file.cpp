@@ -9,14 +9,9 @@
 namespace heliograph::image {
 
 const ImageModule& imageModule() {
-    using Entry = const ImageModule* (*)();
-    static const ImageModule* m = [] {
-        auto entry = reinterpret_cast<Entry>(moduleSymbol("libheliograph_image.so", "heliograph_image_module"));
-        const ImageModule* table = entry();
-        if (!table || table->abi != kImageModuleAbi)
-            throw InputError("libheliograph_image.so", "cannot load module: it is from another build of heliograph");
-        return table;
-    }();
+    static const ImageModule* m =
+        moduleTable<ImageModule>("libheliograph_image.so", "heliograph_image_module", kImageModuleAbi);
+    if (!m) throw InputError("libheliograph_image.so", "cannot load module: it is from another build of heliograph");
     return *m;
 }
 

@@ -11,14 +11,9 @@ namespace fs = std::filesystem;
 namespace {
 
 const VideoModule& module() {
-    using Entry = const VideoModule* (*)();
-    static const VideoModule* m = [] {
-        auto entry = reinterpret_cast<Entry>(moduleSymbol("libheliograph_video.so", "heliograph_video_module"));
-        const VideoModule* table = entry();
-        if (!table || table->abi != kVideoModuleAbi)
-            throw std::runtime_error("libheliograph_video.so is from another build of heliograph");
-        return table;
-    }();
+    static const VideoModule* m =
+        moduleTable<VideoModule>("libheliograph_video.so", "heliograph_video_module", kVideoModuleAbi);
+    if (!m) throw std::runtime_error("libheliograph_video.so is from another build of heliograph");
     return *m;
 }
 

@@ -15,4 +15,14 @@ namespace heliograph {
 // InputError naming the module when it cannot be found or loaded (see module_call.h for calls).
 void* moduleSymbol(const std::string& fileName, const std::string& symbol);
 
+// The function table a module exports: `entrySymbol` is a `const Table* ()`, and the table is
+// this build's when its `abi` equals `abi`. Null when the module is from another build (each
+// caller says so in its own terms); InputError as moduleSymbol when it cannot be loaded.
+template <typename Table>
+const Table* moduleTable(const std::string& fileName, const std::string& entrySymbol, int abi) {
+    using Entry = const Table* (*)();
+    const Table* table = reinterpret_cast<Entry>(moduleSymbol(fileName, entrySymbol))();
+    return table && table->abi == abi ? table : nullptr;
+}
+
 }  // namespace heliograph
