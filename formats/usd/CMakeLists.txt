@@ -49,6 +49,8 @@ add_library(heliograph_usd STATIC
   shading_slots.cpp
   shading_mtlx_graph.cpp
   shading_mtlx_surfaces.cpp
+  scene_layer.cpp
+  scene_layer_materials.cpp
 )
 target_include_directories(heliograph_usd PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(heliograph_usd PUBLIC heliograph_scene heliograph_core glm::glm fmt::fmt nlohmann_json::nlohmann_json

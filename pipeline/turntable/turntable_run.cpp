@@ -10,6 +10,7 @@
 #include "stages/import/scene_facts.h"
 #include "pipeline/engine/file_lock.h"
 #include "stages/publish/output_dir.h"
+#include "stages/publish/asset_layer.h"
 #include "stages/publish/publish_stage.h"
 #include "stages/publish/run_report.h"
 #include "stages/subdivide/refine.h"
@@ -170,7 +171,10 @@ NodeId addPublish(engine::Graph& graph, const SceneWork& w, const SceneNodes& n,
     pp.metersPerUnit = w.facts->metersPerUnit;
     std::optional<NodeId> bake, lut;
     if (n.environment) bake = n.environment->bake, lut = n.environment->lut;
-    return graph.add(std::make_shared<publish::PublishStage>(pp), {n.render, bake, lut, n.video, n.thumbnails},
+    // OpenUSD opens a glTF file only through a plugin: Publish writes the imported scene as asset.usda.
+    std::optional<NodeId> scene;
+    if (!publish::openUsdOpens(w.found.path.string())) scene = w.import;
+    return graph.add(std::make_shared<publish::PublishStage>(pp), {n.render, bake, lut, n.video, n.thumbnails, scene},
                      {{"scene", {w.found.stem}}});
 }
 

@@ -46,10 +46,6 @@ std::string turntableUsda(const TurntableLayer& t) {
     std::string out;
     out += "#usda 1.0\n(\n";
     out += "    defaultPrim = \"Turntable\"\n";
-    // A glTF asset: say what it is where a USD tool will show it (no plugin, no composition).
-    const std::string ext = std::filesystem::path(t.assetPath).extension().string();
-    if (ext == ".gltf" || ext == ".glb" || ext == ".GLTF" || ext == ".GLB")
-        out += "    doc = \"The asset is a glTF file, which OpenUSD composes only through a glTF file-format plugin\"\n";
     out += fmt::format("    endTimeCode = {}\n", t.firstFrame + n - 1);
     out += fmt::format("    framesPerSecond = {}\n", usdNumber(t.framesPerSecond));
     out += fmt::format("    metersPerUnit = {}\n", usdNumber(t.metersPerUnit));
@@ -86,6 +82,7 @@ std::string turntableUsda(const TurntableLayer& t) {
 std::string lightingUsda(const LightingLayer& l) {
     std::string out;
     out += "#usda 1.0\n(\n    defaultPrim = \"Lighting\"\n";
+    out += fmt::format("    metersPerUnit = {}\n", usdNumber(l.metersPerUnit));
     out += fmt::format("    upAxis = \"{}\"\n)\n\n", l.zUp ? "Z" : "Y");
     out += "def Xform \"Lighting\"\n{\n";
     // With the asset's own DomeLight the products hang on a Scope: one light in the stage.

@@ -34,6 +34,7 @@ std::string turntableUsda(const TurntableLayer& t);
 
 struct LightingLayer {
     bool zUp = false;
+    double metersPerUnit = 0.01;  // the source's, as turntable.usda says (every layer we publish states it)
     bool constantAmbient = true;
     // The asset's own DomeLight lights it: the layer adds no light, only the IBL products (on a
     // Scope), so the composed stage holds one DomeLight.

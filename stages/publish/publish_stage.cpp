@@ -6,6 +6,8 @@
 #include "pipeline/engine/field_json.h"
 #include "formats/image/image_reader.h"
 #include "stages/environment/environment_artifact.h"
+#include "formats/scene_codec.h"
+#include "stages/publish/asset_layer.h"
 #include "stages/publish/environment_thumbnail.h"
 #include "stages/publish/output_dir.h"
 #include "stages/publish/layers.h"
@@ -55,6 +57,7 @@ engine::Value PublishStage::run(const engine::Inputs& in, engine::StageContext& 
     const engine::ArtifactReader* lut = in.artifact(2);
     const engine::ArtifactReader* video = in.artifact(3);
     const engine::ArtifactReader* pictures = in.artifact(4);
+    const engine::ArtifactReader* imported = in.artifact(5);
     // OUT/<stem>/ is replaced only when it holds nothing but an earlier publish.
     checkReplaceable(sceneDir(), kOutputKindPublished, "--out", false);
     fs::create_directories(p_.outDir);
@@ -89,6 +92,14 @@ engine::Value PublishStage::run(const engine::Inputs& in, engine::StageContext& 
 
     TurntableLayer t;
     t.assetPath = p_.assetPath;
+    if (imported) {
+        // A scene OpenUSD cannot open (glTF): the imported scene as a USD layer beside ours.
+        AssetLayer asset = assetLayer(scene::decodeScene(imported->read("scene.bin")));
+        for (const auto& [name, bytes] : asset.textures) put(name, bytes);
+        putText(kAssetLayerFile, asset.text);
+        for (const auto& w : asset.warnings) ctx.warn(w);
+        t.assetPath = std::string("./") + kAssetLayerFile;
+    }
     t.sceneHash = p_.sceneHash;
     t.zUp = info.value("up_axis", "Y") == "Z";
     t.frames = p_.frames;
@@ -108,6 +119,7 @@ engine::Value PublishStage::run(const engine::Inputs& in, engine::StageContext& 
 
     LightingLayer l;
     l.zUp = t.zUp;
+    l.metersPerUnit = t.metersPerUnit;
     l.ambient = p_.ambient;
     l.constantAmbient = env == nullptr;
     // The scene's own DomeLight already lights the referenced asset: a second would double it.

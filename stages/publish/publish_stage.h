@@ -6,6 +6,8 @@
 //   ibl/                                          (the products as `bake` writes them, and the
 //                                                  DomeLight's lat-long radiance.exr)
 //   turntable.usda, lighting.usda                 (layers.h)
+//   asset.usda, textures/                         (a glTF scene, from the Import artifact: the
+//                                                  layer turntable.usda references; asset_layer.h)
 //   publish.json                                  (the key it was published for, every file's
 //                                                  size, mtime and hash; kind "published turntable")
 // The directory is built under a temporary name and renamed into place, so OUT/<stem>/ is
@@ -26,7 +28,7 @@ namespace heliograph::publish {
 struct PublishParams {
     std::filesystem::path outDir;  // OUT; the layer paths below are relative to OUT/<stem>/
     std::string stem;
-    std::string assetPath;  // the scene file, relative to OUT/<stem>/
+    std::string assetPath;  // the scene file, relative to OUT/<stem>/ (with a "scene" input: asset.usda)
     std::string sceneHash;
     std::uint32_t frames = 1;
     std::uint32_t firstFrame = 1;  // the first frame's number and time code
@@ -66,11 +68,12 @@ class PublishStage final : public engine::Stage {
 public:
     explicit PublishStage(PublishParams p) : p_(std::move(p)) {}
     std::string name() const override { return "Publish"; }
-    std::uint32_t version() const override { return 1; }
+    std::uint32_t version() const override { return 2; }  // 2: asset.usda for glTF scenes
     std::vector<engine::PinSpec> inputPins() const override {
         return {engine::artifactPin("render"), engine::artifactPin("environment", true),
                 engine::artifactPin("brdf_lut", true), engine::artifactPin("video", true),
-                engine::artifactPin("thumbnails", true)};
+                engine::artifactPin("thumbnails", true),
+                engine::artifactPin("scene", true)};
     }
     const std::type_info& outputType() const override { return typeid(nlohmann::json); }
     void describe(engine::KeyBuilder& key) const override;

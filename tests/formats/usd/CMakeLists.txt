@@ -9,3 +9,7 @@ heliograph_test(usd_shading_test SOURCES usd_mtlx_layer_test.cpp usd_mtlx_shadin
   LIBS heliograph_usd LABELS unit)
 heliograph_test(usd_pcp_museum_test SOURCES usd_pcp_museum_test.cpp pcp_museum.cpp LIBS heliograph_usd LABELS unit)
 heliograph_test(usd_composition_arcs_test SOURCES usd_composition_arcs_test.cpp LIBS heliograph_usd LABELS unit)
+# Issue 20 item 6: the real binary publishes a glTF scene as USD layers that open and render.
+heliograph_test(usd_published_asset_layer_test SOURCES published_asset_layer_test.cpp
+  LIBS heliograph_robustness_support heliograph_image nlohmann_json::nlohmann_json LABELS gpu)
+target_compile_definitions(usd_published_asset_layer_test PRIVATE HELIOGRAPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
