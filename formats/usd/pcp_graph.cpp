@@ -228,7 +228,7 @@ std::vector<int> strengthOrder(const Graph& g) {
     return order;
 }
 
-Graph finalized(const Graph& g) {
+Graph finalized(Graph&& g) {
     const int count = static_cast<int>(g.nodes.size());
     // Culled nodes that are the origin of a kept node stay, with their parents
     // (_ComputeEraseCulledNodeIndexMapping).
@@ -251,10 +251,14 @@ Graph finalized(const Graph& g) {
     out.usd = g.usd;
     out.instanceable = g.instanceable;
     out.hasPayloads = g.hasPayloads;
+    out.nodes.reserve(count);
+    // Moved, not copied: a node holds its path, two map functions and where its arc was
+    // authored, and copying every kept node of every prim's index was a fifth of composing
+    // a deep reference chain (issue 17 item 5).
     for (int n : order)
         if (!erase[n]) {
             newIndex[n] = static_cast<int>(out.nodes.size());
-            out.nodes.push_back(g.nodes[n]);
+            out.nodes.push_back(std::move(g.nodes[n]));
         }
     for (Node& n : out.nodes) {
         if (n.origin >= 0) n.origin = newIndex[n.origin] >= 0 ? newIndex[n.origin] : newIndex[n.parent];

@@ -82,6 +82,6 @@ int compareNodeStrength(const Graph& graph, int a, int b);
 // Nodes in strength order (pre-order walk).
 std::vector<int> strengthOrder(const Graph& graph);
 // The graph in strength order without its culled nodes (PcpPrimIndex_Graph::Finalize).
-Graph finalized(const Graph& graph);
+Graph finalized(Graph&& graph);  // consumes `graph`
 
 }  // namespace heliograph::usd::pcp

@@ -67,7 +67,7 @@ void childNames(NodeRef node, NameSet& names) {
 }
 
 bool instanceableNode(NodeRef n) {
-    return n.hasTransitiveDirectDependency() && n.canContributeSpecs() && n.node().hasSpecs;
+    return n.node().hasSpecs && n.canContributeSpecs() && n.hasTransitiveDirectDependency();  // cheap tests first
 }
 
 // Under an instance only instanceable nodes name children: the instance's local opinions do not.

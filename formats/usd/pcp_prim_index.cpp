@@ -219,16 +219,25 @@ void convertNodeForChild(Graph& g, int n, bool usd, bool isRoot) {
     if (!isRoot) g.nodes[n].dueToAncestor = true;
 }
 
-// Pcp_ChildNodeIsInstanceable.
+// Pcp_ChildNodeIsInstanceable. The cheap tests first: the dependency walks up to the root, and
+// in a chain of N ancestral references every node of every child's index asking it made
+// composing N children cost N^3 (issue 17 item 5).
 bool nodeIsInstanceable(NodeRef n) {
-    return n.hasTransitiveDirectDependency() && n.canContributeSpecs() && n.node().hasSpecs;
+    return n.node().hasSpecs && n.canContributeSpecs() && n.hasTransitiveDirectDependency();
 }
 
-bool hasInstanceableData(const Graph& g, int n) {
-    if (g.nodes[n].culled) return false;
-    if (n != 0 && nodeIsInstanceable({const_cast<Graph*>(&g), n})) return true;
-    for (int c : g.nodes[n].children)
-        if (hasInstanceableData(g, c)) return true;
+// `direct`: some node from `n`'s parent up to the root (the root excluded) is not due to an
+// ancestor, so that n.hasTransitiveDirectDependency() is direct || !n.dueToAncestor: one walk
+// down the graph instead of one up it per node.
+bool hasInstanceableData(const Graph& g, int n, bool direct = false) {
+    const Node& node = g.nodes[n];
+    if (node.culled) return false;
+    if (n != 0) {
+        direct = direct || !node.dueToAncestor;
+        if (direct && node.hasSpecs && NodeRef{const_cast<Graph*>(&g), n}.canContributeSpecs()) return true;
+    }
+    for (int c : node.children)
+        if (hasInstanceableData(g, c, direct)) return true;
     return false;
 }
 
@@ -356,7 +365,7 @@ PrimIndex computePrimIndex(const SdfPath& path, const IndexInputs& inputs) {
     if (!inputs.usd) enforcePermissions(out.graph, out.errors);
     out.graph.instanceable = isInstanceable(out.graph, inputs);
     PrimIndex index;
-    index.graph = finalized(out.graph);
+    index.graph = finalized(std::move(out.graph));
     index.errors = std::move(out.errors);
     for (int n = 0; n < static_cast<int>(index.graph.nodes.size()); ++n) {
         NodeRef node{&index.graph, n};
