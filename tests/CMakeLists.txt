@@ -12,12 +12,20 @@ target_link_libraries(heliograph_test_support PUBLIC GTest::gtest)
 add_library(heliograph_gpu_test_support STATIC support/gpu_fixture.cpp)
 target_link_libraries(heliograph_gpu_test_support PUBLIC heliograph_test_support heliograph_bake)
 
+# What `ctest -L unit` runs (the unit and robustness tests) and the binary they run: the
+# sanitised tree builds this and the fuzz targets, not the GPU tests it does not run (.ci/run).
+add_custom_target(heliograph_unit_tests)
+add_dependencies(heliograph_unit_tests heliograph)
+
 # heliograph_test(name SOURCES ... LIBS ... [LABELS ...])
 # Every test case is its own ctest entry; Vulkan tests run under the validation layers.
 function(heliograph_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} heliograph_test_support GTest::gtest_main)
+  if("unit" IN_LIST T_LABELS)
+    add_dependencies(heliograph_unit_tests ${name})
+  endif()
   gtest_discover_tests(${name}
     DISCOVERY_TIMEOUT 120
     PROPERTIES LABELS "${T_LABELS}" TIMEOUT 600
