@@ -120,7 +120,9 @@ SceneNodes addScene(engine::Graph& graph, NodeId import, const SceneInput& scene
     if (n.plan.bake) {
         rs.environmentRotation = rotationMatrix(env.spec.rotation);
         rs.environmentTint = env.spec.color;
-    } else if (env.spec.color != glm::vec3(1.0f)) {
+    } else if (env.spec.uniformDome) {
+        // Even a white dome (colour 1, intensity 1): "!= white" left such a dome at the 0.03
+        // default, and multiDomeLights' sphere black under it.
         rs.ambient = env.spec.color;
     }
     std::optional<NodeId> probe;

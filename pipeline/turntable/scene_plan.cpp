@@ -77,6 +77,7 @@ EnvironmentSpec resolveEnvironment(const EnvironmentSpec& commandLine, const Env
         std::error_code ec;
         if (dome.file.empty() || !fs::is_regular_file(dome.file, ec)) {
             e.color = dome.color * scale;
+            e.uniformDome = true;
             e.origin = dome.file.empty() ? "DomeLight <" + dome.name + "> without a texture"
                                          : "DomeLight <" + dome.name + ">, its texture " + dome.file + " missing";
             return e;

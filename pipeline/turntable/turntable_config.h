@@ -43,6 +43,8 @@ struct EnvironmentSpec {
     std::string sky;  // SkyParams text (canonical once resolved)
     float intensity = 1.0f;
     glm::vec3 color{1.0f};
+    // A DomeLight without a (readable) texture: a constant ambient of `color`, white included.
+    bool uniformDome = false;
     std::array<double, 9> rotation{1, 0, 0, 0, 1, 0, 0, 0, 1};  // row-major, dome -> world
     std::string origin;  // "--env", "DomeLight </World/Sky>", "heliograph.json"
 };

@@ -1,7 +1,9 @@
 // The Storm cases and their tolerances. Each case's tolerance is its agreement measured on
 // lavapipe (kMeasured: worst channel's mean and 95th percentile of |ours - Storm|, 8-bit steps)
-// plus a stated margin: mean x 1.25 + 0.5, p95 x 1.25 + 3 rounded up, so a change that moves a
-// render away from Storm's fails here while lavapipe's own run-to-run noise does not. README
+// plus a stated margin: mean x 1.05 + 0.1, p95 x 1.05 + 1 rounded up. lavapipe renders these
+// scenes the same on every run (every figure below was measured again, to the digit, a session
+// after it was set), so the margin is for a step of quantisation, and a change that moves a
+// render away from Storm's by more fails here. README
 // ("Agreement with Storm") lists the figures and what the remaining differences are.
 #include <cmath>
 #include <map>
@@ -16,7 +18,8 @@ struct Measured {
     double mean, p95;
 };
 
-// Measured with the defaults (multiscatter shading), heliograph at the commit that set them.
+// Measured with the defaults (multiscatter shading), heliograph at the commit that set them, and
+// again (the same figures) with issue 20's asset.usda and the uniform-dome fix.
 const std::map<std::string, Measured> kMeasured = {
     {"basicSubdivTags", {16.47, 126}},
     {"basicSubdivTagsRefined", {8.53, 95}},
@@ -53,7 +56,7 @@ const std::map<std::string, Measured> kMeasured = {
     {"previewNormalMap", {0.97, 5}},
     {"previewOpacityThreshold", {0.02, 0}},
     {"previewPrimvarFallback", {0.06, 1}},
-    {"previewPrimvarReaderOpacity", {6.68, 54}},
+    {"previewPrimvarReaderOpacity", {6.68, 54}},  // draw order: reversing the faces moves 1 % of pixels by <= 50
     {"previewPrimvars", {1.21, 1}},
     {"previewSourceColorSpace", {0.11, 1}},
     {"previewSpecular", {0.31, 0}},
@@ -70,8 +73,8 @@ const std::map<std::string, Measured> kMeasured = {
 void setTolerance(StormCase& c) {
     const auto it = kMeasured.find(c.name);
     if (it == kMeasured.end()) throw std::logic_error("no measured agreement for Storm case " + c.name);
-    c.meanTolerance = it->second.mean * 1.25 + 0.5;
-    c.p95Tolerance = std::ceil(it->second.p95 * 1.25 + 3.0);
+    c.meanTolerance = it->second.mean * 1.05 + 0.1;
+    c.p95Tolerance = std::ceil(it->second.p95 * 1.05 + 1.0);
 }
 
 StormCase mx(std::string name, std::string scene, std::string baseline, std::string twin = {}) {
@@ -163,9 +166,10 @@ const std::vector<StormCase>& stormCases() {
         // RenderMan's, not a format we read): the scene renders with a warning, and its dome is
         // invisible, so nothing lights the sphere (-frameAll, as OpenUSD's test).
         v.push_back(dome("domeInvis", "invisDome.usda", "invis", ""));
-        // Left out: multiDomeLights.usda renders now (its first dome's .tex is missing: lit by
-        // that dome's colour, with a warning) but Storm lights it by the second dome and shows
-        // the missing texture as red, where we light by one dome: no agreement to hold.
+        // Left out: multiDomeLights.usda (its first dome's .tex is missing: lit by that dome's
+        // colour, with a warning; its sphere was black, a white dome taken for "no colour" and
+        // left at the 0.03 default ambient: uniform_dome_test) is lit by Storm through its second
+        // dome, which shows the missing texture as red, where we light by one dome, the first.
 
         for (const char* stem : {"ConnectedScalar",   "Fallback",
                                  "FallbackPrimvar",   "FallbackTexture",

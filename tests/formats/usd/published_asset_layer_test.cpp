@@ -105,7 +105,9 @@ TEST(PublishedAssetLayer, GltfScenesPublishAUsdLayerThatOpensAndRendersAsTheGltf
             EXPECT_FALSE(fs::is_empty(scene / "textures")) << "the glb's embedded image, as a file";
         }
 
-        // render opens the published turntable, and asset.usda renders as its glTF source.
+        // render opens the published turntable, and asset.usda renders as its glTF source: for
+        // the textured model where it is there (three renders cost ~10 s with the validation layers).
+        if (stem != stems.back()) continue;
         auto render = [&](const fs::path& file, const std::string& name) {
             std::vector<std::string> a = {"render", file.string(), "-o", (root / name).string()};
             a.insert(a.end(), small.begin(), small.end());
