@@ -13,6 +13,7 @@
 #include "formats/usd/attributes.h"
 #include "formats/usd/import.h"
 #include "formats/usd/xform.h"
+#include "tests/robustness/cli_runner.h"
 
 namespace heliograph::storm {
 namespace fs = std::filesystem;
@@ -147,14 +148,34 @@ std::string harnessLight(const usd::Stage& stage) {
 }
 }  // namespace
 
+namespace {
+// One artifact cache for every case rendered by this build's binary, beside it and named by the
+// binary's size and modification time: the MaterialX scenes share one dome bake, and a
+// MaterialX case's native twin is the native case's render, where each case baking and
+// rendering alone cost CI a bake per case and a render per twin; a rebuilt binary starts a
+// fresh cache (and removes the older binaries' ones), so no case reads what another build made.
+fs::path sharedCache() {
+    const fs::path binary = robustness::heliographBinary();
+    std::error_code ec;
+    const auto stamp = fs::last_write_time(binary, ec).time_since_epoch().count();
+    const std::string name = fmt::format("cache-{}-{}", fs::file_size(binary, ec), stamp);
+    const fs::path root = binary.parent_path() / "tests" / "storm" / "render_cache";
+    if (!fs::exists(root / name, ec)) {
+        for (const auto& e : fs::directory_iterator(root, ec))
+            if (e.path().filename() != name) fs::remove_all(e.path(), ec);
+        fs::create_directories(root / name, ec);
+    }
+    return root / name;
+}
+}  // namespace
+
 std::vector<std::string> renderArguments(const StormCase& c, const fs::path& openusd, const fs::path& out,
                                          const fs::path& scratch) {
     fs::path scene = openusd / c.dir / c.scene;
     std::vector<std::string> args = {
         "render",  "",          "-o",   out.string(), "--frames",     "1",          "--size",
         "640x480", "--tonemap", "none", "--exr",      "--complexity", c.complexity, "--no-key-light",
-        // A cache of the case's own: each run renders with the binary under test.
-        "--cache", (scratch / "cache").string()};
+        "--cache", sharedCache().string()};
     const bool linked = c.camera.empty() || !c.sceneLights || !c.edits.empty();
     const fs::path dir = scratch / c.dir;
     if (linked) {
