@@ -16,6 +16,7 @@ add_library(heliograph_image STATIC
   image_file.cpp
   image_reader.cpp
   latlong_loader.cpp
+  latlong_reduce.cpp
   image_writers.cpp
   text_render.cpp)
 target_include_directories(heliograph_image PUBLIC ${CMAKE_SOURCE_DIR})

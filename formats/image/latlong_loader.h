@@ -2,6 +2,7 @@
 // OpenImageIO reads. The result is always RGBA float with alpha 1, its bad values repaired.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 
@@ -35,5 +36,14 @@ struct LatLongFile {
 };
 LatLongFile openLatLong(const std::filesystem::path& path, const LoadLimits& limits = {});
 LatLongImage readLatLong(LatLongFile&& file);
+
+// readLatLong reduced by `factor` (a power of two dividing width and height) on the way in: the
+// file is read in bands and each f x f block becomes one pixel, the block's rows weighted by their
+// solid angle so it keeps their power (reference::downsample's rule). Repairs and their counts are
+// readLatLong's, applied before the filter. The full-resolution image is never held, so a 16k
+// source costs its reduced size in memory. factor 1 is readLatLong.
+LatLongImage readLatLongReduced(LatLongFile&& file, std::uint32_t factor);
+// The largest power of two that divides both the width and the height.
+std::uint32_t latLongReductionLimit(const ImageHeader& header);
 
 }  // namespace heliograph::image

@@ -41,6 +41,20 @@ bake::LutMethod parseLutMethod(const std::string& m) {
     throw InputError("--lut-method", "must be 'sampled' or 'quadrature', not '" + m + "'");
 }
 
+// Why the cube has its size, when the device budget chose it, and what the host reduced the
+// source to, when it did (the manifest's "plan").
+std::string planNote(const nlohmann::json& manifest) {
+    if (!manifest.contains("plan")) return "";
+    const nlohmann::json& p = manifest["plan"];
+    std::string note;
+    if (p.value("cube_size_from", "") == "device budget")
+        note += fmt::format(": the largest that fits the device budget of {:.0f} MiB", p.value("budget_mib", 0.0));
+    if (p.value("source_reduction", 1u) > 1)
+        note += fmt::format("; source reduced {}x on the host to {}x{}", p["source_reduction"].get<std::uint32_t>(),
+                            p["baked_width"].get<std::uint32_t>(), p["baked_height"].get<std::uint32_t>());
+    return note;
+}
+
 }  // namespace
 
 Command registerBake(CLI::App& app) {
@@ -162,13 +176,12 @@ Command registerBake(CLI::App& app) {
             manifest["timings"]["total_wall_s"] = wall;
             std::cout << manifest.dump(2) << "\n";
         } else {
-            std::cout << fmt::format("baked {} -> {} on {} in {:.2f} s (cube {}, {} prefiltered mips, LUT {}){}\n",
-                                     a->source.empty() ? "SkyLight" : a->source, a->output,
-                                     manifest["device"]["name"].get<std::string>(), wall,
-                                     manifest["parameters"]["cube_size"].get<std::uint32_t>(),
-                                     manifest["parameters"]["prefiltered_mips"].get<std::uint32_t>(),
-                                     result.lutFromCache ? "from cache" : "baked",
-                                     result.fromCache ? " (products from the cache)" : "");
+            std::cout << fmt::format(
+                "baked {} -> {} on {} in {:.2f} s (cube {}{}, {} prefiltered mips, LUT {}){}\n",
+                a->source.empty() ? "SkyLight" : a->source, a->output, manifest["device"]["name"].get<std::string>(),
+                wall, manifest["parameters"]["cube_size"].get<std::uint32_t>(), planNote(manifest),
+                manifest["parameters"]["prefiltered_mips"].get<std::uint32_t>(),
+                result.lutFromCache ? "from cache" : "baked", result.fromCache ? " (products from the cache)" : "");
             for (const auto& p : manifest["timings"]["passes"])
                 std::cout << fmt::format("  {:<24} gpu {:8.1f} ms   wall {:8.1f} ms\n", p["pass"].get<std::string>(),
                                          p["gpu_ms"].get<double>(), p["wall_ms"].get<double>());

@@ -21,13 +21,17 @@ EnvironmentBake bakeEnvironment(const EnvironmentBakeRequest& rq) {
     environment::BakeOptions options{rq.settings.intensity, rq.errorTexels};
     EnvironmentNodes nodes = addEnvironment(graph, env, rq.settings, options, {});
     engine::GpuContext gpu(rq.device);
-    engine::Executor ex(graph, cache, gpu, {});
-    ex.obtain(nodes.lut);
-    ex.obtain(nodes.bake);
+    engine::NodeRecord bakeRecord, lutRecord;
+    {
+        // The products' GPU textures go with the executor: the files are written from the cache.
+        engine::Executor ex(graph, cache, gpu, {});
+        ex.obtain(nodes.lut);
+        ex.obtain(nodes.bake);
+        bakeRecord = ex.record(nodes.bake), lutRecord = ex.record(nodes.lut);
+    }
     index.save();
 
     EnvironmentBake out;
-    const engine::NodeRecord bakeRecord = ex.record(nodes.bake), lutRecord = ex.record(nodes.lut);
     out.fromCache = bakeRecord.status == engine::Status::Cached;
     out.lutFromCache = lutRecord.status == engine::Status::Cached;
     out.warnings = bakeRecord.warnings;

@@ -99,6 +99,27 @@ BakePlan planBake(const BakeSettings& s, std::uint32_t sourceWidth, std::uint32_
     return p;
 }
 
+SourcePlan planSource(const BakeSettings& s, std::uint32_t width, std::uint32_t height, std::uint32_t maxReduction,
+                      std::uint64_t freeBytes) {
+    SourcePlan p;
+    auto reduce = [&](std::uint32_t cube) {
+        const std::uint64_t target = std::max<std::uint64_t>(2ull * cube, kLargestUnreducedHeight);
+        p.cubeSize = cube;
+        p.reduction = 1;
+        while (height / p.reduction > target && 2 * p.reduction <= maxReduction) p.reduction *= 2;
+        p.width = width / p.reduction, p.height = height / p.reduction;
+    };
+    BakeSettings trial = s;
+    reduce(planBake(s, width, height).cubeSize);
+    if (s.cubeSize) return p;
+    for (;;) {
+        trial.cubeSize = p.cubeSize;
+        if (p.cubeSize <= 8 || planBake(trial, p.width, p.height).gpuBytes <= freeBytes) return p;
+        reduce(p.cubeSize / 2);
+        p.budgetLimited = true;
+    }
+}
+
 std::uint32_t largestLatLongHeight(const BakeSettings& s, std::uint64_t budgetBytes) {
     auto fits = [&](std::uint32_t h) { return planBake(s, 2 * h, h).gpuBytes <= budgetBytes; };
     if (!fits(1)) return 0;

@@ -79,6 +79,26 @@ struct BakePlan {
 
 BakePlan planBake(const BakeSettings& settings, std::uint32_t sourceWidth, std::uint32_t sourceHeight);
 
+// Lat-longs taller than this are reduced on the host before upload, by the smallest power of two
+// that brings them to twice the cube size or this height, whichever is taller: 2x supersampling
+// is what the equirect pass takes for a source of height 2 x cube, and every input up to 4096x2048
+// is baked exactly as it is read.
+inline constexpr std::uint32_t kLargestUnreducedHeight = 2048;
+
+// How a lat-long of `width` x `height` is baked: its cube size and the host reduction before
+// upload. With an automatic cube size (settings.cubeSize 0) the cube is the source rule's
+// (planBake) or, where that plan does not fit `freeBytes` of GPU memory, the largest power of two
+// that does (the reduction following the cube). An explicit cube size is kept (bakeLatLong refuses
+// it if it does not fit). `maxReduction` is the largest power of two dividing width and height.
+struct SourcePlan {
+    std::uint32_t cubeSize = 0;
+    std::uint32_t reduction = 1;
+    std::uint32_t width = 0, height = 0;  // the source as uploaded (reduced)
+    bool budgetLimited = false;           // the automatic cube was lowered to fit freeBytes
+};
+SourcePlan planSource(const BakeSettings& settings, std::uint32_t width, std::uint32_t height,
+                      std::uint32_t maxReduction, std::uint64_t freeBytes);
+
 // The tallest 2:1 lat-long (height H, width 2H) whose bake fits in `budgetBytes` with these
 // settings (planBake's gpuBytes), or 0 when not even 2x1 fits.
 std::uint32_t largestLatLongHeight(const BakeSettings& settings, std::uint64_t budgetBytes);

@@ -178,7 +178,7 @@ std::vector<float> Baker::readbackLevel(const gpu::Texture& t, std::uint32_t mip
     return out;
 }
 
-HostTexture Baker::readback(const gpu::Texture& t) const {
+HostTexture Baker::readback(const gpu::Texture& t, std::uint32_t firstMip) const {
     const auto& d = t.desc();
     const std::uint32_t texelBytes = gpu::formatTexelBytes(d.format);
     HostTexture h;
@@ -193,15 +193,20 @@ HostTexture Baker::readback(const gpu::Texture& t) const {
     VkDeviceSize total = 0;
     for (std::uint32_t m = 0; m < d.mipCount; ++m) {
         offsets.push_back(total);
-        total += VkDeviceSize(std::max(1u, d.width >> m)) * std::max(1u, d.height >> m) * h.faces * texelBytes;
+        if (m >= firstMip)
+            total += VkDeviceSize(std::max(1u, d.width >> m)) * std::max(1u, d.height >> m) * h.faces * texelBytes;
     }
     gpu::Buffer staging(device_, total, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
     device_->submitAndWait([&](VkCommandBuffer cmd) {
         gpu::imageBarrier(cmd, t, kReadOnly, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL);
-        for (std::uint32_t m = 0; m < d.mipCount; ++m) gpu::copyTextureToBuffer(cmd, t, m, staging, offsets[m]);
+        for (std::uint32_t m = firstMip; m < d.mipCount; ++m) gpu::copyTextureToBuffer(cmd, t, m, staging, offsets[m]);
         gpu::imageBarrier(cmd, t, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, kReadOnly);
     });
     for (std::uint32_t m = 0; m < d.mipCount; ++m) {
+        if (m < firstMip) {
+            h.levels.emplace_back();
+            continue;
+        }
         std::size_t texels = std::size_t(std::max(1u, d.width >> m)) * std::max(1u, d.height >> m) * h.faces;
         std::vector<float> level(texels * h.channels);
         const auto* src = static_cast<const std::uint8_t*>(staging.mapped()) + offsets[m];

@@ -76,8 +76,9 @@ public:
     // Uploads an RG16F LUT read from the cache (size x size texels, 2 halves each).
     std::shared_ptr<const gpu::Texture> uploadBrdfLut(const std::vector<std::uint16_t>& rgHalf, std::uint32_t size);
 
-    // Copies a texture back to the host as floats (RGBA32F and RG16F textures).
-    HostTexture readback(const gpu::Texture& texture) const;
+    // Copies a texture back to the host as floats (RGBA32F and RG16F textures); mips below
+    // `firstMip` are left empty (the error estimate reads no mip 0, three quarters of a cube).
+    HostTexture readback(const gpu::Texture& texture, std::uint32_t firstMip = 0) const;
     // Uploads a lat-long RGBA float image as a sampled RGBA32F texture.
     std::shared_ptr<const gpu::Texture> uploadLatLong(const float* rgba, std::uint32_t width, std::uint32_t height);
 

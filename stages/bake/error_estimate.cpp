@@ -94,7 +94,7 @@ std::vector<ProductError> estimateErrors(const Baker& baker, const BakeResult& r
                              [&](const glm::dvec3& n) { return ref.irradiance(n); });
     e.product = "irradiance";
     out.push_back(e);
-    HostTexture pre = baker.readback(*result.environment->prefiltered);
+    HostTexture pre = baker.readback(*result.environment->prefiltered, 1);  // mip 0 is not measured
     const std::uint32_t mips = result.environment->prefiltered_mip_count;
     for (std::uint32_t m = 1; m < mips; ++m) {
         double r = mipRoughness(m, mips);

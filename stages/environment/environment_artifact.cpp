@@ -19,7 +19,8 @@ using nlohmann::json;
 namespace {
 constexpr std::uint32_t kRgba32f = 109;  // VK_FORMAT_R32G32B32A32_SFLOAT
 
-std::vector<std::uint8_t> cubeKtx2(const bake::HostTexture& t, const std::string& role) {
+// Each float level is freed as it is packed: a 1024^2 cube chain is 134 MiB in each form.
+std::vector<std::uint8_t> cubeKtx2(bake::HostTexture t, const std::string& role) {
     if (t.channels != 4 || t.faces != 6) throw std::logic_error("environment products are RGBA cubes");
     ktx2::Texture k;
     k.vkFormat = kRgba32f;
@@ -27,25 +28,32 @@ std::vector<std::uint8_t> cubeKtx2(const bake::HostTexture& t, const std::string
     k.height = t.height;
     k.faceCount = 6;
     k.levelCount = t.mips;
-    for (const auto& level : t.levels) k.levels.push_back(ktx2::packFloat(level));
+    for (auto& level : t.levels) {
+        k.levels.push_back(ktx2::packFloat(level));
+        std::vector<float>().swap(level);
+    }
     k.keyValues["heliograph.role"] = role;
     return ktx2::encode(k);
 }
 }  // namespace
 
 void saveEnvironment(const bake::Baker& baker, const Environment& env, const json& info, engine::ArtifactWriter& out) {
+    // One product on the host at a time, each freed once written (peak memory of large bakes).
     bake::HostTexture cube = baker.readback(*env.env_cube);
-    out.write(kEnvCubeFile, cubeKtx2(cube, "environment"));
+    const std::uint32_t cubeSize = cube.width;
+    {
+        // The lat-long at four texels per face width keeps the cube's detail along the equator.
+        std::uint32_t w = std::max(8u, 4 * cube.width);
+        image::FloatImage img{int(w), int(w / 2), 3, bake::cubeToLatLong(cube, 0, w)};
+        image::writeExr(out.dir() / kRadianceExrFile, img);
+        out.adopt(kRadianceExrFile);
+    }
+    out.write(kEnvCubeFile, cubeKtx2(std::move(cube), "environment"));
     out.write(kIrradianceFile, cubeKtx2(baker.readback(*env.irradiance), "irradiance"));
     out.write(kPrefilteredFile, cubeKtx2(baker.readback(*env.prefiltered), "prefiltered"));
-    // The lat-long at four texels per face width keeps the cube's detail along the equator.
-    std::uint32_t w = std::max(8u, 4 * cube.width);
-    image::FloatImage img{int(w), int(w / 2), 3, bake::cubeToLatLong(cube, 0, w)};
-    image::writeExr(out.dir() / kRadianceExrFile, img);
-    out.adopt(kRadianceExrFile);
     json manifest = info;
     manifest["prefiltered_mip_count"] = env.prefiltered_mip_count;
-    manifest["cube_size"] = cube.width;
+    manifest["cube_size"] = cubeSize;
     manifest["conventions"] = {
         {"cube_faces", "Vulkan layers 0..5 = +X -X +Y -Y +Z -Z"},
         {"latlong", "USD DomeLight / OpenEXR: image centre +Z, u=0.25 -> +X, top row +Y"},
@@ -115,6 +123,9 @@ json writeProducts(const std::filesystem::path& dir, const engine::ArtifactReade
     else
         host.passes.push_back({"brdf_lut (cached)", 0.0, 1000.0 * lutSeconds});
     if (record.contains("error_estimate")) extra["error_estimate"] = record["error_estimate"];
+    // How the cube size was chosen and what the host reduced the source to (bake records since
+    // the host reduction; older ones hold only the sizes).
+    if (record.contains("plan")) extra["plan"] = record["plan"];
     return bake::writeBakeProducts(dir, host, sourceInfo(record.at("source")), {exr}, std::move(extra));
 }
 

@@ -89,7 +89,8 @@ bake::BakeSettings EnvironmentBakeStage::bakeSettings() const {
     return s;
 }
 
-void EnvironmentBakeStage::recordBake(engine::StageContext& ctx, const bake::BakeResult& r, json source) const {
+void EnvironmentBakeStage::recordBake(engine::StageContext& ctx, const bake::BakeResult& r, json source,
+                                      const json& plan, bake::reference::LatLong hostSource) const {
     if (!ctx.output) return;
     json passes = json::array();
     for (const auto& p : r.passes) passes.push_back({{"pass", p.name}, {"gpu_ms", p.gpuMs}, {"wall_ms", p.wallMs}});
@@ -103,11 +104,15 @@ void EnvironmentBakeStage::recordBake(engine::StageContext& ctx, const bake::Bak
                      {"subsamples", r.plan.subsamples}}},
                    {"device", bake::deviceJson(*ctx.gpu->device())},
                    {"passes", passes}};
+    for (const auto& [k, v] : plan.items()) record["plan"][k] = v;
     if (o_.errorTexels) {
         auto start = std::chrono::steady_clock::now();
         const bake::Baker& baker = *bakerOf(ctx);
-        bake::HostTexture src = baker.readback(*r.source);
-        bake::reference::LatLong ll{src.width, src.height, std::move(src.levels[0])};
+        bake::reference::LatLong ll = std::move(hostSource);
+        if (ll.rgba.empty()) {
+            bake::HostTexture src = baker.readback(*r.source);
+            ll = {src.width, src.height, std::move(src.levels[0])};
+        }
         // A 256-wide reference: 1.4 degree pixels resolve even the r = 0.25 lobe (7 degrees) and
         // cost a quarter of a 512-wide one.
         auto errors = bake::estimateErrors(baker, r, bakeSettings(), ll, o_.errorTexels, 256);
@@ -154,16 +159,56 @@ json LoadEnvironmentStage::sourceInfo() const {
             {"tint", {tint_.x, tint_.y, tint_.z}}};
 }
 
+namespace {
+
+// The cube size and host reduction of a lat-long (bake::planSource) against the GPU memory left.
+bake::SourcePlan planLatLong(const bake::Baker& baker, const bake::BakeSettings& s, const image::ImageHeader& header) {
+    const gpu::TexturePool& pool = baker.pool();
+    const std::uint64_t free = pool.budget() - std::min(pool.budget(), pool.bytesInUse());
+    return bake::planSource(s, std::uint32_t(header.width), std::uint32_t(header.height),
+                            image::latLongReductionLimit(header), free);
+}
+
+json planJson(const bake::SourcePlan& plan, const bake::BakeSettings& s, const bake::Baker& baker) {
+    json j = {{"cube_size_from", s.cubeSize           ? "--cube-size"
+                                 : plan.budgetLimited ? "device budget"
+                                                      : "source height"},
+              {"source_reduction", plan.reduction},
+              {"baked_width", plan.width},
+              {"baked_height", plan.height}};
+    if (plan.budgetLimited) j["budget_mib"] = baker.pool().budget() / 1048576.0;
+    return j;
+}
+
+}  // namespace
+
 Value LoadEnvironmentStage::run(const engine::Inputs&, engine::StageContext& ctx) const {
     // Decoding the pixels and starting the device with its bake pipelines (shader compiles on
-    // a GPU driver; llvmpipe compiles at the first dispatch instead) do not depend on each other: the decode runs on a second thread meanwhile, once
-    // the header has passed every check that needs no pixel (a bad file starts no device).
-    auto decoding = std::async(std::launch::async, [file = image::openLatLong(path_)]() mutable {
-        return image::readLatLong(std::move(file));
+    // a GPU driver; llvmpipe compiles at the first dispatch instead) do not depend on each other:
+    // the decode runs on a second thread meanwhile, once the header has passed every check that
+    // needs no pixel (a bad file starts no device). A source taller than kLargestUnreducedHeight
+    // may be reduced on the way in by a factor that depends on the device's memory budget, so
+    // its decode waits for the device.
+    image::LatLongFile file = image::openLatLong(path_);
+    const image::ImageHeader header = file.in.header();
+    const bool mayReduce = std::uint32_t(header.height) > bake::kLargestUnreducedHeight;
+    std::promise<std::uint32_t> reduction;
+    if (!mayReduce) reduction.set_value(1);
+    auto decoding = std::async(std::launch::async, [file = std::move(file), factor = reduction.get_future()]() mutable {
+        return image::readLatLongReduced(std::move(file), factor.get());
     });
-    const std::shared_ptr<bake::Baker> baker = bakerOf(ctx);
+    std::shared_ptr<bake::Baker> baker;
+    bake::SourcePlan plan;
+    try {
+        baker = bakerOf(ctx);
+        plan = planLatLong(*baker, bakeSettings(), header);
+    } catch (...) {
+        if (mayReduce) reduction.set_exception(std::current_exception());
+        throw;
+    }
+    if (mayReduce) reduction.set_value(plan.reduction);
     image::LatLongImage img = decoding.get();
-    const auto& rep = img.repairs;
+    const image::PixelRepairs rep = img.repairs;
     if (rep.total())
         ctx.warn(fmt::format("{}: replaced {} bad pixel values (NaN {}, +Inf {}, -Inf {}, negative {})", path_.string(),
                              rep.total(), rep.nan, rep.posInf, rep.negInf, rep.negative));
@@ -171,15 +216,28 @@ Value LoadEnvironmentStage::run(const engine::Inputs&, engine::StageContext& ctx
         auto& px = img.image.pixels;
         for (std::size_t i = 0; i + 3 < px.size(); i += 4) px[i] *= tint_.x, px[i + 1] *= tint_.y, px[i + 2] *= tint_.z;
     }
+    bake::BakeSettings settings = bakeSettings();
+    settings.cubeSize = plan.cubeSize;
     auto r = baker->bakeLatLong(img.image.pixels.data(), std::uint32_t(img.image.width),
-                                       std::uint32_t(img.image.height), bakeSettings(), nullptr, path_.string());
+                                std::uint32_t(img.image.height), settings, nullptr, path_.string());
+    // The error estimate reads the host copy: the device's (only pass 1 samples it) goes now,
+    // before the estimate's readbacks. A large one leaves the pool's free list too (where it
+    // would pin its memory for the rest of the process); a small one stays for reuse.
+    const bool largeSource = r.source && r.source->byteSize() >= (64ull << 20);
+    r.source.reset();
+    if (largeSource) baker->pool().trim();
+    bake::reference::LatLong host;
+    if (o_.errorTexels)
+        host = {std::uint32_t(img.image.width), std::uint32_t(img.image.height), std::move(img.image.pixels)};
+    img = {};
     recordBake(ctx, r,
                {{"type", "latlong"},
                 {"path", fs::absolute(path_).lexically_normal().string()},
                 {"content_hash", hash_},
-                {"width", img.image.width},
-                {"height", img.image.height},
-                {"repairs", bake::repairsJson(rep)}});
+                {"width", header.width},
+                {"height", header.height},
+                {"repairs", bake::repairsJson(rep)}},
+               planJson(plan, bakeSettings(), *baker), std::move(host));
     return Value::of<Environment>(r.environment);
 }
 

@@ -15,6 +15,7 @@
 
 #include "pipeline/engine/stage.h"
 #include "stages/bake/bake_settings.h"
+#include "stages/bake/reference.h"
 #include "stages/bake/sky_params.h"
 #include "stages/environment/environment.h"
 
@@ -84,7 +85,12 @@ protected:
     // The settings the Baker runs with (the radiance scale as its intensity).
     bake::BakeSettings bakeSettings() const;
     // Writes kBakeRecordFile into ctx.output (error estimate included when asked).
-    void recordBake(engine::StageContext& ctx, const bake::BakeResult& result, nlohmann::json source) const;
+    // `plan`: more of the plan than result.plan holds (why the cube size, the host reduction).
+    // `hostSource`: the lat-long as uploaded, when the caller still has it (the error estimate
+    // then needs no readback of result.source, which may be gone); empty: read back.
+    void recordBake(engine::StageContext& ctx, const bake::BakeResult& result, nlohmann::json source,
+                    const nlohmann::json& plan = nlohmann::json::object(),
+                    bake::reference::LatLong hostSource = {}) const;
     bake::BakeSettings s_;
     BakeOptions o_;
 };
