@@ -2,10 +2,10 @@
 // (light_extraction.h), shared by the sampled prefilter (convolve.comp) and by its interpolation
 // to full size (interpolate_prefilter.comp). The including shader declares `lights[]`: pairs of
 // (centroid direction, effective solid angle), (rgb, sin^2 of the cone holding its footprint),
-// `lightCells[]`: per bright texel 64 cells of its footprint, (direction, solid angle), (rgb, 0)
-// (bright_moments.comp), and `lightCones[]`: per run of 64, (axis, half-angle).
+// `lightCells[]`: per bright texel the cells of its footprint (light_cells.glsl), and `lightCones[]`: per run of 64, (axis, half-angle).
 #ifndef HELIOGRAPH_BRIGHT_TEXELS_GLSL
 #define HELIOGRAPH_BRIGHT_TEXELS_GLSL
+#include "light_cells.glsl"
 
 // The GGX kernel D(h) max(0, n.l) for v = n, so (n.h)^2 = (1 + n.l) / 2; D with its 1/pi.
 float ggxKernel(float c, float a2) {
@@ -15,8 +15,8 @@ float ggxKernel(float c, float a2) {
 }
 
 // sum_j L_j D(n.h_j) max(0, n.l_j) Omega_j. A bright texel whose cone (bright_moments.comp)
-// reaches across n's horizon is summed over its cells instead: it counts with its part above
-// the horizon, not wholly or not at all.
+// reaches across n's horizon is summed over its cells instead (light_cells.glsl): it counts with
+// its part above the horizon, not wholly or not at all.
 vec3 brightTexelSum(vec3 n, float alpha, uint first, uint end) {
     float a2 = alpha * alpha;
     vec3 direct = vec3(0.0);
@@ -28,10 +28,7 @@ vec3 brightTexelSum(vec3 n, float alpha, uint first, uint end) {
             if (c > 0.0) direct += rgbs.rgb * (ggxKernel(c, a2) * dw.w);
             continue;
         }
-        for (uint k = 0u; k < 64u; ++k) {
-            vec4 cd = lightCells[2u * (64u * j + k)];
-            direct += lightCells[2u * (64u * j + k) + 1u].rgb * (ggxKernel(dot(n, cd.xyz), a2) * cd.w);
-        }
+        direct += lightCellSum(n, j, a2, true) * (1.0 / PI);
     }
     return direct;
 }

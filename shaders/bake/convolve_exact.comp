@@ -16,11 +16,12 @@ layout(binding = 0) uniform sampler2DArray src;  // one mip of the environment, 
 layout(binding = 1, rgba32f) uniform writeonly image2DArray dst;
 layout(std430, binding = 2) readonly buffer Texels { vec4 texels[]; };  // (direction, solid angle)
 layout(std430, binding = 3) readonly buffer Tiles { vec4 tileCones[]; };  // per 64 texels: (axis, half-angle)
-// (centroid, effective solid angle), (rgb, sin^2 of its cone), and per light 64 cells of its
-// footprint (direction, solid angle), (rgb, 0): bright_moments.comp
+// (centroid, effective solid angle), (rgb, sin^2 of its cone), and per light the cells of its
+// footprint (light_cells.glsl): bright_moments.comp
 layout(std430, binding = 4) readonly buffer Lights { vec4 lights[]; };
 layout(std430, binding = 5) readonly buffer LightCells { vec4 lightCells[]; };
 layout(push_constant) uniform Push { ConvolveExactPush p; };
+#include "light_cells.glsl"
 
 // The kernel K(n, l) Omega without constants (the normalisation removes them).
 float kernel(vec3 n, vec3 l, float omega) {
@@ -85,10 +86,7 @@ void main() {
             sum += kernel(n, dw.xyz, dw.w) * rgbs.rgb;
             continue;
         }
-        for (uint k = 0u; k < 64u; ++k) {
-            vec4 cd = lightCells[2u * (64u * j + k)];
-            sum += kernel(n, cd.xyz, cd.w) * lightCells[2u * (64u * j + k) + 1u].rgb;
-        }
+        sum += lightCellSum(n, j, p.alpha * p.alpha, p.ggx != 0u);
     }
     if (inside) imageStore(dst, ivec3(id), vec4(sum / max(wsum, 1e-30), 1.0));
 }

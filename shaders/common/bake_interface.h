@@ -7,7 +7,14 @@
 #include <cstdint>
 namespace heliograph::bake {
 using uint = std::uint32_t;
+#define HELIOGRAPH_CONST inline constexpr
+#else
+#define HELIOGRAPH_CONST const
 #endif
+
+// vec4 pairs per bright texel in the light-cells buffer: 64 cells and 4 quarters of each
+// (bright_moments.comp writes them, light_cells.glsl sums them).
+HELIOGRAPH_CONST uint kLightCellStride = 64u + 256u;
 
 struct EquirectToCubePush {
     uint faceSize;      // output cube face size (texels)
@@ -35,14 +42,22 @@ struct ConvolvePush {
 
 // The mirror mip 0 and the residual without the bright texels (shaders/bake/split_bright.comp).
 struct SplitBrightPush {
-    uint faceSize;  // environment mip 0 face size
-    uint maskSize;  // face size of the light mip the mask indexes; 0: no residual to write
+    uint faceSize;      // environment mip 0 face size
+    uint maskSize;      // face size of the light mip the mask indexes; 0: no residual to write
+    uint taps;          // n: a residual texel is n x n nearest taps of the source
+    float intensity;    // as EquirectToCubePush: the source's scale and rotation about +Y
+    float rotationCos;
+    float rotationSin;
 };
 
 // Each bright texel's centroid and footprint from its block of mip 0 (shaders/bake/bright_moments.comp).
 struct BrightMomentsPush {
-    uint faceSize;   // environment mip 0 face size
-    uint lightSize;  // face size of the light mip the bright texels were taken from
+    uint faceSize;      // environment mip 0 face size
+    uint lightSize;     // face size of the light mip the bright texels were taken from
+    uint taps;          // n: each mip-0 texel of a bright texel is read as n x n taps of the source
+    float intensity;    // as EquirectToCubePush: the source's scale and rotation about +Y
+    float rotationCos;
+    float rotationSin;
 };
 
 // A sampled prefiltered mip evaluated on a coarser cube and interpolated to its own size

@@ -121,7 +121,7 @@ BakeResult Baker::bakeTexture(std::shared_ptr<const gpu::Texture> equirect, cons
 
     // Mip 0 of the prefiltered cube (the mirror) is written with the residual.
     auto prefiltered = pool_->allocCubemap(size, kWorkFormat, plan.prefilteredMips, kCubeUsage);
-    Residual residual = splitBrightTexels(env, *prefiltered, settings, result.passes);
+    Residual residual = splitBrightTexels(env, *equirect, *prefiltered, settings, result.passes);
     result.brightTexels = residual.bright.count();
     result.brightEnergyFraction = residual.bright.energyFraction;
     result.brightestDirections = brightestDirections(residual.bright, kBrightestReported);

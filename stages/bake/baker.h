@@ -89,8 +89,10 @@ private:
     struct Pipelines;
     struct Residual;
     // The bright texels out of env into a residual cube, and the mirror mip 0 of `prefiltered`.
-    Residual splitBrightTexels(const std::shared_ptr<const gpu::Texture>& env, const gpu::Texture& prefiltered,
-                               const BakeSettings& settings, std::vector<PassTiming>& passes);
+    // The bright texels' cells are read from `equirect`, the source env was resampled from.
+    Residual splitBrightTexels(const std::shared_ptr<const gpu::Texture>& env, const gpu::Texture& equirect,
+                               const gpu::Texture& prefiltered, const BakeSettings& settings,
+                               std::vector<PassTiming>& passes);
     std::shared_ptr<const gpu::Texture> bakeIrradiance(const gpu::Texture& env, const Residual& residual,
                                                        const BakeSettings& settings, const BakePlan& plan,
                                                        std::vector<PassTiming>& passes);

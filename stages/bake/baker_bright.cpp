@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <numbers>
 
 #include "stages/bake/baker_internal.h"
 #include "stages/bake/sample_tables.h"
@@ -38,7 +39,7 @@ std::vector<glm::vec3> brightestDirections(const BrightTexels& bright, std::size
     return out;
 }
 
-Baker::Residual Baker::splitBrightTexels(const std::shared_ptr<const gpu::Texture>& env,
+Baker::Residual Baker::splitBrightTexels(const std::shared_ptr<const gpu::Texture>& env, const gpu::Texture& equirect,
                                          const gpu::Texture& prefiltered, const BakeSettings& settings,
                                          std::vector<PassTiming>& passes) {
     const std::uint32_t size = env->desc().width;
@@ -61,21 +62,35 @@ Baker::Residual Baker::splitBrightTexels(const std::shared_ptr<const gpu::Textur
                                                   1e-5 + (split ? brightTexelSpread(r.bright.size) : 0.0)));
     auto mask = tableBuffer(device_, split ? extractionMask(r.bright) : std::vector<std::uint32_t>{});
     auto indices = tableBuffer(device_, r.bright.indices);
-    r.cells = std::make_unique<gpu::Buffer>(device_, std::max<VkDeviceSize>(16, VkDeviceSize(r.bright.count()) * 64 * 32),
+    r.cells = std::make_unique<gpu::Buffer>(device_, std::max<VkDeviceSize>(16, VkDeviceSize(r.bright.count()) * kLightCellStride * 32),
                                             VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
     VkDescriptorSet set = p_->splitBright.makeSet(
         {DescriptorWrite::sampled(env->storageView(0), p_->nearestSampler, kGeneral),
          DescriptorWrite::storageImage(prefiltered.storageView(0)),
          DescriptorWrite::storageImage(split ? r.env->storageView(0) : prefiltered.storageView(0)),
-         DescriptorWrite::storageBuffer(mask->handle())});
+         DescriptorWrite::storageBuffer(mask->handle()), DescriptorWrite::sampled(equirect.view(), p_->nearestSampler)});
     VkDescriptorSet momentsSet = VK_NULL_HANDLE;
     if (split)
-        momentsSet = p_->brightMoments.makeSet({DescriptorWrite::sampled(env->storageView(0), p_->nearestSampler, kGeneral),
+        momentsSet = p_->brightMoments.makeSet({DescriptorWrite::sampled(equirect.view(), p_->nearestSampler),
                                                 DescriptorWrite::storageBuffer(r.lights->handle()),
                                                 DescriptorWrite::storageBuffer(indices->handle()),
                                                 DescriptorWrite::storageBuffer(r.cells->handle())});
-    SplitBrightPush push{.faceSize = size, .maskSize = split ? r.bright.size : 0u};
-    BrightMomentsPush moments{.faceSize = size, .lightSize = r.bright.size};
+    // 8 x 8 taps a mip-0 texel: the cube is about as fine as the source (height / 2), so each
+    // source pixel is met by ~64 taps. With 4 x 4 the taps' aliasing against the pixel grid
+    // moved a thin visible cap of a 1e6 sun by ~2 % at texels that see it at their horizon.
+    const double angle = settings.rotateDegrees * std::numbers::pi / 180.0;
+    BrightMomentsPush moments{.faceSize = size,
+                              .lightSize = r.bright.size,
+                              .taps = 8,
+                              .intensity = settings.intensity,
+                              .rotationCos = float(std::cos(angle)),
+                              .rotationSin = float(std::sin(angle))};
+    SplitBrightPush push{.faceSize = size,
+                         .maskSize = split ? r.bright.size : 0u,
+                         .taps = 4,
+                         .intensity = moments.intensity,
+                         .rotationCos = moments.rotationCos,
+                         .rotationSin = moments.rotationSin};
     passes.push_back(runPass("prefilter_mip0", [&](VkCommandBuffer cmd) {
         gpu::imageBarrier(cmd, prefiltered, VK_IMAGE_LAYOUT_UNDEFINED, kGeneral);
         if (split) gpu::imageBarrier(cmd, *r.env, VK_IMAGE_LAYOUT_UNDEFINED, kGeneral);

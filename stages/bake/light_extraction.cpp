@@ -49,7 +49,23 @@ BrightTexels extractBrightTexels(const std::vector<float>& level, std::uint32_t 
 
 std::vector<std::uint32_t> extractionMask(const BrightTexels& bright) {
     std::vector<std::uint32_t> mask(std::size_t(6) * bright.size * bright.size, 0u);
+    const std::uint32_t n = bright.size;
     for (std::uint32_t i : bright.indices) mask.at(i) = 1u;
+    for (std::uint32_t i : bright.indices) {
+        const std::uint32_t face = i / (n * n), x = i % n, y = (i / n) % n;
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+                // The neighbour's centre, past the face's edge where it is: cubeFaceCoords finds
+                // the face it lies on.
+                glm::dvec3 d = cubeDirection(face, (x + 0.5 + dx) / n, (y + 0.5 + dy) / n);
+                std::uint32_t f;
+                double s, t;
+                cubeFaceCoords(d, f, s, t);
+                auto at = [&](double c) { return std::min(n - 1, std::uint32_t(std::max(0.0, c * n))); };
+                std::uint32_t& flag = mask[(std::size_t(f) * n + at(t)) * n + at(s)];
+                if (flag == 0u) flag = 2u;
+            }
+    }
     return mask;
 }
 

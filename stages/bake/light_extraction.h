@@ -26,9 +26,11 @@ BrightTexels extractBrightTexels(const std::vector<float>& level, std::uint32_t 
                                  double threshold);
 
 // One flag per texel of the mip the bright texels came from (layer-major, row-major): 1 where a
-// texel was extracted. shaders/bake/split_bright.comp zeroes the block under each flagged texel
-// in mip 0, so that the mip chain rebuilt from it carries exactly the energy the exact sum does
-// not.
+// texel was extracted, 2 where one of its 8 neighbours was (across face edges too).
+// shaders/bake/split_bright.comp zeroes the block under each texel flagged 1 in mip 0, so that
+// the mip chain rebuilt from it carries exactly the energy the exact sum does not, and reads the
+// blocks flagged 2 from the source as boxes: there the cube's bilinear resampling had spread
+// light of the extracted blocks that the exact sum counts already.
 std::vector<std::uint32_t> extractionMask(const BrightTexels& bright);
 
 // The directions of the `count` most powerful bright texels, most powerful first.

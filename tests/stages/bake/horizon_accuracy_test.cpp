@@ -8,8 +8,10 @@
 // the measured max. Still open (issue 22 item 3): the first sampled mip (r 0.2-0.25), asserted
 // at 3 % (studio 2.28 %, the residual's filtered sampling of its large soft boxes: 4x the samples
 // leave it at ~1.7 %; every other input <= 1.58 % since the bright texels are summed at full size
-// there, rooitou 3.3 % and StinsonBeach 4.1 % before), and a 1e6 sun 3 degrees above the ground
-// (irradiance 3.2 %, r 0.8 2.2 %) at 5 %.
+// there, rooitou 3.3 % and StinsonBeach 4.1 % before). A 1e6 sun 3 degrees above the ground, whose
+// horizon ring runs through texels that see mostly the dark ground, was the worst case (irradiance
+// 3.2 %, r 0.8 2.2 %) until the bright texels and the residual were both read from the source as
+// boxes (bright_moments.comp, split_bright.comp): 0.77 % and 0.61 %.
 #include "formats/image/latlong_loader.h"
 #include "stages/bake/cube_math.h"
 #include "stages/bake/error_estimate.h"
@@ -66,7 +68,7 @@ struct Measured {
 class HorizonAccuracy : public GpuTest {
 protected:
     // Bakes `src` with the defaults and returns the worst product's max relative error.
-    void bakeAndMeasure(const LatLong& src, const std::string& name, double openBound = 0.02) {
+    void bakeAndMeasure(const LatLong& src, const std::string& name) {
         bake::BakeSettings s;
         s.lutSize = 16;
         s.lutSamples = 8;
@@ -108,7 +110,7 @@ protected:
                                                  std::to_string(roughness).substr(0, 4)).c_str(),
                         100 * mean, 100 * max, texels.size());
             const bool open = m > 0 && roughness < 0.3;
-            EXPECT_LT(max, open ? 0.03 : openBound)
+            EXPECT_LT(max, open ? 0.03 : 0.02)
                 << name << (m == 0 ? " irradiance" : " prefiltered mip " + std::to_string(mip));
             if (!open) worst = std::max(worst, max);
         }
@@ -126,7 +128,6 @@ protected:
 
 struct Sun {
     double radiance, elevation, azimuth;
-    double bound = 0.02;
 };
 
 class SyntheticSun : public HorizonAccuracy, public ::testing::WithParamInterface<Sun> {};
@@ -134,8 +135,7 @@ class SyntheticSun : public HorizonAccuracy, public ::testing::WithParamInterfac
 TEST_P(SyntheticSun, EveryMipWithin2PercentIncludingTheSunsHorizonRing) {
     Sun sun = GetParam();
     LatLong src = sunOverSky(2048, sunDirection(sun.elevation, sun.azimuth), sun.radiance);
-    bakeAndMeasure(src, "sun " + std::to_string(int(sun.radiance)) + " at " + std::to_string(int(sun.elevation)),
-                   sun.bound);
+    bakeAndMeasure(src, "sun " + std::to_string(int(sun.radiance)) + " at " + std::to_string(int(sun.elevation)));
 }
 
 // 35.26 degrees at azimuth 45: the cube's diagonal, whose horizon ring crosses every face
@@ -143,7 +143,7 @@ TEST_P(SyntheticSun, EveryMipWithin2PercentIncludingTheSunsHorizonRing) {
 INSTANTIATE_TEST_SUITE_P(Suns, SyntheticSun,
                          ::testing::Values(Sun{1e4, 35.26439, 45}, Sun{1e5, 35.26439, 45}, Sun{1e6, 35.26439, 45},
                                            Sun{1e5, 10, 120}, Sun{1e5, 60, 200}, Sun{1e5, 90, 0},
-                                           Sun{1e6, 3, 300, 0.05}),
+                                           Sun{1e6, 3, 300}),
                          [](const auto& info) {
                              return "L" + std::to_string(int(std::log10(info.param.radiance))) + "_elev" +
                                     std::to_string(int(info.param.elevation));

@@ -41,9 +41,11 @@ TEST(BrightTexels, TakesTheBrightestFirstAndReportsTheirShareOfPower) {
     EXPECT_EQ(extractBrightTexels(cube(8, 1.0f), 8, 8, 4.0).count(), 0u);  // a uniform sky has no lights
 }
 
-TEST(BrightTexels, TheMaskFlagsExactlyTheExtractedTexels) {
+TEST(BrightTexels, TheMaskFlagsTheExtractedTexelsAndTheirNeighboursAcrossFaceEdges) {
     auto level = cube(8, 1.0f);
-    for (std::size_t i : {std::size_t(5 * 64 + 3 * 8 + 5), std::size_t(0), std::size_t(2 * 64 + 63)}) {
+    // One texel inside face 5, and two at face corners (whose neighbours lie on other faces).
+    const std::uint32_t inner = 5 * 64 + 3 * 8 + 5;
+    for (std::size_t i : {std::size_t(inner), std::size_t(0), std::size_t(2 * 64 + 63)}) {
         float* c = &level[i * 4];
         c[0] = c[1] = c[2] = 800.0f;
     }
@@ -51,13 +53,30 @@ TEST(BrightTexels, TheMaskFlagsExactlyTheExtractedTexels) {
     ASSERT_EQ(b.count(), 2u);
     std::vector<std::uint32_t> mask = extractionMask(b);
     ASSERT_EQ(mask.size(), 6u * 8 * 8);
-    std::size_t flagged = 0;
-    for (std::size_t i = 0; i < mask.size(); ++i) {
-        flagged += mask[i];
-        bool extracted = std::find(b.indices.begin(), b.indices.end(), std::uint32_t(i)) != b.indices.end();
-        EXPECT_EQ(mask[i], extracted ? 1u : 0u) << i;
+    // Two texels are neighbours when they share a corner of the cube's grid, on whichever face.
+    auto corners = [](std::uint32_t i) {
+        std::vector<glm::dvec3> c;
+        for (int k = 0; k < 4; ++k)
+            c.push_back(cubeDirection(i / 64, (i % 8 + (k & 1)) / 8.0, (i / 8 % 8 + (k >> 1)) / 8.0));
+        return c;
+    };
+    auto neighbours = [&](std::uint32_t x, std::uint32_t y) {
+        for (const auto& p : corners(x))
+            for (const auto& q : corners(y))
+                if (glm::length(p - q) < 1e-9) return true;
+        return false;
+    };
+    std::size_t beside = 0;
+    for (std::uint32_t i = 0; i < mask.size(); ++i) {
+        bool extracted = std::find(b.indices.begin(), b.indices.end(), i) != b.indices.end();
+        bool next = std::any_of(b.indices.begin(), b.indices.end(), [&](std::uint32_t e) { return neighbours(i, e); });
+        EXPECT_EQ(mask[i], extracted ? 1u : next ? 2u : 0u) << i;
+        beside += !extracted && next;
     }
-    EXPECT_EQ(flagged, 2u);
+    for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx)
+            if (dx || dy) EXPECT_EQ(mask[inner + dy * 8 + dx], 2u);
+    EXPECT_EQ(beside, 8u + 7u);  // a texel at a cube corner has 7 neighbours
 }
 
 }  // namespace
