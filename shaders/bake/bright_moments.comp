@@ -47,16 +47,12 @@ Moments tapMoments(uint face, vec2 lo, float side) {
     Moments r = Moments(vec4(0.0), vec3(0.0), 0.0);
     uint count = uint(side * float(p.taps) + 0.5);
     float step = 1.0 / float(p.taps);
-    // The area element at the tap's centre times its area: the closed form's difference of atans
-    // loses most of its digits in float at this size.
-    float area = pow(2.0 * step / float(p.faceSize), 2.0);
+    float area = pow(2.0 * step / float(p.faceSize), 2.0);  // of a tap, in face coordinates
     for (uint t = 0u; t < count * count; ++t) {
         vec2 st = (lo + (vec2(t % count, t / count) + 0.5) * step) / float(p.faceSize);
         vec3 d = cubeDirection(face, st);
-        vec3 rd = vec3(p.rotationCos * d.x - p.rotationSin * d.z, d.y, p.rotationSin * d.x + p.rotationCos * d.z);
-        vec3 L = textureLod(equirect, directionToLatLong(rd), 0.0).rgb * p.intensity;
-        vec2 c = 2.0 * st - 1.0;
-        float o = area * pow(1.0 + dot(c, c), -1.5);
+        vec3 L = textureLod(equirect, rotatedLatLong(d, p.rotationCos, p.rotationSin), 0.0).rgb * p.intensity;
+        float o = area * cubeAreaDensity(st);
         r.m += max(dot(L, kLuma), 0.0) * o * vec4(d, 1.0);
         r.rgbOmega += L * o;
         r.omega += o;

@@ -21,8 +21,7 @@ void main() {
         for (uint i = 0u; i < n; ++i) {
             vec2 st = (vec2(id.xy) + (vec2(i, j) + 0.5) / float(n)) / float(p.faceSize);
             vec3 d = cubeDirection(id.z, st);
-            vec3 r = vec3(p.rotationCos * d.x - p.rotationSin * d.z, d.y, p.rotationSin * d.x + p.rotationCos * d.z);
-            sum += textureLod(equirect, directionToLatLong(r), 0.0).rgb;
+            sum += textureLod(equirect, rotatedLatLong(d, p.rotationCos, p.rotationSin), 0.0).rgb;
         }
     }
     imageStore(cube, ivec3(id), vec4(sum * (p.intensity / float(n * n)), 1.0));

@@ -46,10 +46,8 @@ void main() {
     for (uint t = 0u; t < p.taps * p.taps; ++t) {
         vec2 st = (vec2(id.xy) + (vec2(t % p.taps, t / p.taps) + 0.5) / float(p.taps)) / float(p.faceSize);
         vec3 d = cubeDirection(id.z, st);
-        vec3 r = vec3(p.rotationCos * d.x - p.rotationSin * d.z, d.y, p.rotationSin * d.x + p.rotationCos * d.z);
-        vec2 f = 2.0 * st - 1.0;
-        float w = pow(1.0 + dot(f, f), -1.5);
-        sum += w * textureLod(equirect, directionToLatLong(r), 0.0).rgb;
+        float w = cubeAreaDensity(st);
+        sum += w * textureLod(equirect, rotatedLatLong(d, p.rotationCos, p.rotationSin), 0.0).rgb;
         wsum += w;
     }
     imageStore(residual, ivec3(id), vec4(sum * (p.intensity / wsum), v.a));

@@ -43,6 +43,14 @@ bool conesFacingAway(vec3 axis, float spread, vec4 c) {
 // the integral of the area element over a rectangle has the closed form atan(xy/sqrt(x^2+y^2+1)).
 float cubeAreaElement(float x, float y) { return atan(x * y, sqrt(x * x + y * y + 1.0)); }
 
+// The solid angle per unit face area (face coordinates -1..1) at face position st (0..1): a
+// small tap's solid angle is this times its area; the closed form's difference of atans loses
+// most of its digits in float at a tap's size.
+float cubeAreaDensity(vec2 st) {
+    vec2 f = 2.0 * st - 1.0;
+    return pow(1.0 + dot(f, f), -1.5);
+}
+
 float cubeTexelSolidAngle(uvec2 texel, uint size) {
     float inv = 2.0 / float(size);
     float x0 = float(texel.x) * inv - 1.0, x1 = x0 + inv;

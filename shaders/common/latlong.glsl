@@ -12,6 +12,12 @@ vec2 directionToLatLong(vec3 d) {
     return vec2(fract(u), v);
 }
 
+// The lat-long coordinates of d in a source rotated about +Y by the angle of (cosA, sinA): the
+// lookup every bake pass that reads the source makes (lookup = R(-angle) d).
+vec2 rotatedLatLong(vec3 d, float cosA, float sinA) {
+    return directionToLatLong(vec3(cosA * d.x - sinA * d.z, d.y, sinA * d.x + cosA * d.z));
+}
+
 vec3 latLongToDirection(vec2 uv) {
     float phi = TWO_PI * uv.x - 0.5 * PI;
     float theta = PI * uv.y;
